@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.16)
+project(pliant VERSION 0.1.0 LANGUAGES CXX)
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" PLIANT_IS_TOP_LEVEL)
+option(PLIANT_BUILD_TESTS "Build the test suite" ${PLIANT_IS_TOP_LEVEL})
+option(PLIANT_BUILD_BENCHMARKS "Build the Google Benchmark targets (needs FCL)" ${PLIANT_IS_TOP_LEVEL})
+option(PLIANT_BUILD_EXAMPLES "Build the examples" ${PLIANT_IS_TOP_LEVEL})
+option(PLIANT_WITH_OMPL "Build pliant::ompl, pliant::io and the pliant tool" ON)
+option(PLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(PLIANT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Third-party data (OMPL.app problems, robot URDFs) used by optional tests; they skip when absent")
+
+if(PLIANT_IS_TOP_LEVEL)
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(PliantWarnings)
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+find_package(Threads REQUIRED)
+
+# pliant::pliant — header-only layers core .. learning (Eigen only).
+add_library(pliant INTERFACE)
+add_library(pliant::pliant ALIAS pliant)
+target_compile_features(pliant INTERFACE cxx_std_17)
+target_include_directories(pliant INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pliant INTERFACE Eigen3::Eigen Threads::Threads)
+set(PLIANT_EXPORTED_TARGETS pliant)
+
+if(PLIANT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PLIANT_WITH_OMPL)
+  include(PliantFindOmpl)
+
+  add_subdirectory(src/io)          # pliant::io — scenario and configuration files
+  add_subdirectory(src/ompl_bridge) # pliant::ompl — the OMPL seams
+  list(APPEND PLIANT_EXPORTED_TARGETS pliant_io pliant_ompl pliant_ompl_dep)
+  add_subdirectory(src/cli)
+endif()
+
+if(PLIANT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(PLIANT_BUILD_BENCHMARKS)
+  add_subdirectory(test/benchmarks)
+endif()
+if(PLIANT_BUILD_EXAMPLES AND PLIANT_WITH_OMPL)
+  add_subdirectory(examples)
+endif()
+
+# Install and export: find_package(pliant CONFIG REQUIRED) from an install prefix.
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY data/scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/pliant)
+install(TARGETS ${PLIANT_EXPORTED_TARGETS} EXPORT pliantTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT pliantTargets NAMESPACE pliant:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pliant)
+configure_package_config_file(cmake/pliantConfig.cmake.in ${PROJECT_BINARY_DIR}/pliantConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pliant)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pliantConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/pliantConfig.cmake ${PROJECT_BINARY_DIR}/pliantConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pliant)

@@ -1,0 +1,20 @@
+# Provides the INTERFACE target pliant_ompl_dep carrying OMPL's include directories and
+# libraries. OMPL >= 1.6 exports ompl::ompl; 1.5.2 (Debian 12) only sets variables, and its
+# OMPL_LIBRARIES names Boost .so symlinks that Debian does not ship, so only libompl is kept.
+if(TARGET pliant_ompl_dep OR TARGET pliant::pliant_ompl_dep)
+  return()
+endif()
+find_package(ompl REQUIRED)
+find_package(Threads REQUIRED)
+add_library(pliant_ompl_dep INTERFACE)
+if(TARGET ompl::ompl)
+  target_link_libraries(pliant_ompl_dep INTERFACE ompl::ompl)
+else()
+  set(_pliant_ompl_libs ${OMPL_LIBRARIES})
+  list(FILTER _pliant_ompl_libs INCLUDE REGEX "libompl")
+  if(NOT _pliant_ompl_libs)
+    message(FATAL_ERROR "pliant: OMPL was found but OMPL_LIBRARIES names no libompl: ${OMPL_LIBRARIES}")
+  endif()
+  target_include_directories(pliant_ompl_dep SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(pliant_ompl_dep INTERFACE ${_pliant_ompl_libs} Threads::Threads)
+endif()

@@ -1,0 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Umbrella header of the `core` layer.
+#pragma once
+
+#include <pliant/core/error.h>
+#include <pliant/core/parallel_for.h>
+#include <pliant/core/random.h>

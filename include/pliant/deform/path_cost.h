@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The two path-cost variants of Phillips-Grafflin 2017 (research notes §1.4).
+///
+/// - kPerState (ICRA 2014 A*): the sum of the state costs of every state on the path; a voxel is
+///   charged again at every state the body overlaps it.
+/// - kSweptOnce (ISRR 2015 OMPL planner): each environment cell is charged at most once along
+///   the path: after a state is charged, the cells it touched count as removed (empty) for the
+///   rest of the path. Within one state every point pays, so two points sharing a cell both pay.
+///   For a motion whose start state was already paid by its parent, pass
+///   charge_first_state = false: the first state's cells are removed without being charged.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include <pliant/deform/deformation_cost_model.h>
+
+namespace pliant::deform {
+
+/// Path-cost variant; see the file comment.
+enum class PathCostVariant {
+  kPerState,   ///< Σ of state costs.
+  kSweptOnce,  ///< Each environment cell charged once.
+};
+
+/// Cost of a sequence of poses.
+struct PathCost {
+  bool feasible = true;  ///< False if any state is infeasible.
+  double cost = 0.0;     ///< Total cost (0 when infeasible).
+};
+
+/// Cost of the path through `poses` (states, not a continuous motion: sample it densely first).
+inline PathCost EvaluatePathCost(const DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& poses,
+                                 PathCostVariant variant, bool charge_first_state = true) {
+  PathCost result;
+  if (variant == PathCostVariant::kPerState) {
+    for (std::size_t k = charge_first_state ? 0 : 1; k < poses.size(); ++k) {
+      const StateCost s = model.EvaluateState(poses[k]);
+      if (!s.feasible) return PathCost{false, 0.0};
+      result.cost += s.cost;
+    }
+    if (!charge_first_state && !poses.empty() && !model.IsFeasible(poses.front())) return PathCost{false, 0.0};
+    return result;
+  }
+  const auto& env = model.environment();
+  const PointBody& body = model.body();
+  const DeformationVoxel outside = model.out_of_bounds_voxel();
+  const bool outside_infeasible = model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible;
+  std::unordered_set<std::int64_t> removed;
+  std::vector<std::int64_t> touched;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (!poses[k].matrix().allFinite()) return PathCost{false, 0.0};
+    const bool charge = charge_first_state || k > 0;
+    bool feasible = true;
+    double state_cost = 0.0;
+    touched.clear();
+    model.VisitPointCells(poses[k], [&](int i, bool in, std::int64_t linear) {
+      if (!in && outside_infeasible) {
+        feasible = false;
+        return;
+      }
+      const bool gone = in && removed.count(linear) > 0;
+      const DeformationVoxel e = !in ? outside : (gone ? DeformationVoxel::Empty() : env[linear]);
+      const std::optional<double> c = PairCost(e, body.material(i));
+      if (!c) {
+        feasible = false;
+        return;
+      }
+      state_cost += *c;
+      if (in && !gone && e.is_material()) touched.push_back(linear);
+    });
+    if (!feasible) return PathCost{false, 0.0};
+    if (charge) result.cost += state_cost;
+    removed.insert(touched.begin(), touched.end());
+  }
+  return result;
+}
+
+}  // namespace pliant::deform

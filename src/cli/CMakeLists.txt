@@ -1,0 +1,1 @@
+# pliant command-line tool

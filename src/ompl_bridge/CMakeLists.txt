@@ -1,0 +1,11 @@
+add_library(pliant_ompl
+  deformation_motion_validator.cc
+  deformation_objectives.cc
+  deformation_validity_checker.cc
+  planner_registry.cc
+  rigid_body_space.cc)
+add_library(pliant::ompl ALIAS pliant_ompl)
+set_target_properties(pliant_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME pliant_ompl)
+# OMPL types appear in this layer's public headers by design (it is the OMPL seam).
+target_link_libraries(pliant_ompl PUBLIC pliant pliant_io pliant_ompl_dep)
+pliant_set_warnings(pliant_ompl)

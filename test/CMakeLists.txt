@@ -1,0 +1,23 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+configure_file(support/test_data.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pliant_test/test_data.h @ONLY)
+
+# pliant_add_test(NAME source.cc [LIBS lib...]): one gtest executable per test file.
+function(pliant_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test ${PROJECT_BINARY_DIR}/test/generated)
+  target_link_libraries(${name} PRIVATE pliant::pliant GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  pliant_set_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(grid)
+add_subdirectory(deform)
+if(PLIANT_WITH_OMPL)
+  add_subdirectory(io)
+  add_subdirectory(ompl_bridge)
+  add_subdirectory(cli)
+endif()

@@ -1,0 +1,1 @@
+# Tests of the core layer (one executable per file).

@@ -1,0 +1,1 @@
+# Tests of the deform layer (one executable per file).

@@ -1,0 +1,1 @@
+# Tests of the grid layer (one executable per file).

@@ -1,0 +1,1 @@
+# Tests of the ompl_bridge layer (one executable per file).
