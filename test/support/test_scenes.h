@@ -77,7 +77,7 @@ inline TestScene TripleWall(int option) {
   return scene;
 }
 
-/// Cube through a rigid wall with two square holes (our reconstruction, docs/scenarios.md):
+/// Cube through a rigid wall with two square holes (our reconstruction, docs/file_formats.md):
 /// 48³ cells of 1 cm; wall z ∈ [0.22, 0.26) m; hole A (x 0.16, side 0.06 m) is smaller than
 /// the cube, so only a deformable cube passes it, at a cost; hole B (x 0.34, side 0.1125 m)
 /// is 12.5 % larger than the 0.1 m cube and free. Cube: 5×5×5 points 2 cm apart,

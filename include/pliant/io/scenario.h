@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Scenario files: an OMPL.app-style `[problem]` plus `[pliant.*]` sections describing a voxel
+/// environment of materials and a point body (docs/file_formats.md), and the builders that turn
+/// them into the deform layer's grid and body.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include <pliant/deform/deformation_voxel.h>
+#include <pliant/deform/material_shape.h>
+#include <pliant/deform/out_of_bounds_policy.h>
+#include <pliant/deform/point_body.h>
+#include <pliant/grid/grid_geometry.h>
+#include <pliant/grid/voxel_grid.h>
+#include <pliant/io/ini_file.h>
+
+namespace pliant::io {
+
+/// Configuration space of the moving body.
+enum class StateSpaceKind {
+  kR3,   ///< Translation only (`statespace = r3`; never inferred).
+  kSE2,  ///< x, y, yaw in the world plane z = 0 (OMPL.app: start.x/y/theta, no z or axis keys).
+  kSE3,  ///< Translation + axis-angle rotation (OMPL.app: start.x/y/z, start.axis.*, start.theta).
+};
+
+/// "r3", "se2" or "se3".
+const char* ToString(StateSpaceKind kind);
+
+/// Name of the predefined empty-space material (D 1, S 0, object 0).
+inline constexpr const char* kEmptyMaterialName = "empty";
+/// Default memory cap of one grid, MiB (`[pliant.grid] max_memory_mb`).
+inline constexpr int kDefaultMaxMemoryMb = 4096;
+
+/// A start or goal pose of the body origin in the world frame.
+struct ScenarioPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< Metres; z = 0 for SE(2).
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();     ///< Unit rotation axis (SE(3)); z otherwise.
+  double theta = 0.0;                                  ///< Rotation angle about `axis`, radians.
+
+  /// X_WB: translation `position`, rotation AngleAxis(theta, axis).
+  Eigen::Isometry3d ToIsometry() const;
+};
+
+/// The `[problem]` section (OMPL.app key names).
+struct ScenarioProblem {
+  std::string name;                            ///< `name`; defaults to the file's stem.
+  StateSpaceKind state_space = StateSpaceKind::kSE2;  ///< `statespace`, or inferred.
+  ScenarioPose start;                          ///< `start.*`.
+  ScenarioPose goal;                           ///< `goal.*`.
+  /// `volume.min.*`/`volume.max.*`: bounds of the body origin's position (SE(2): z = [0, 0]).
+  /// Absent: later layers use PlanningVolume().
+  std::optional<Eigen::AlignedBox3d> volume;
+  double threshold = 1e-6;                     ///< `threshold`: goal tolerance (OMPL.app default).
+  std::string robot;                           ///< `robot` mesh (kept; not supported yet).
+  std::string world;                           ///< `world` mesh (kept; not supported yet).
+  std::string objective;                       ///< `objective` name, checked by later layers.
+  std::optional<double> objective_threshold;   ///< `objective.threshold`.
+  std::string control;                         ///< `control` system name (kept for later layers).
+  std::optional<double> turning_radius;        ///< `turningradius` (OMPL.app car spaces).
+  /// OMPL SpaceInformation parameters OMPL.app passes through from `[problem]`
+  /// (longest_valid_segment_fraction, valid_segment_count_factor, projection.cellsize_factor,
+  /// sampler), as (key, value) in file order.
+  std::vector<std::pair<std::string, std::string>> ompl_context;
+};
+
+/// A named material (`[pliant.material.NAME]`).
+struct ScenarioMaterial {
+  std::string name;                 ///< NAME.
+  deform::DeformationVoxel voxel;   ///< D, S and object id (auto-assigned ids are > 0).
+};
+
+/// The environment grid (`[pliant.grid]`).
+struct ScenarioGrid {
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  ///< `origin` and `rpy`, or `min`.
+  double resolution = 0.0;                                  ///< Cell edge, metres.
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();           ///< Cells along x, y, z.
+  deform::OutOfBoundsPolicy out_of_bounds = deform::OutOfBoundsPolicy::kInfeasible;  ///< Outside the grid.
+  double padding = 0.0;                                     ///< Obstacle padding, metres (§1.8).
+  std::size_t max_memory_bytes = static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;  ///< Grid cap.
+
+  /// The grid's geometry (validated when the file was read).
+  grid::GridGeometry geometry() const { return grid::GridGeometry(X_WG, resolution, dims); }
+};
+
+/// The moving body (`[pliant.body]` and its shapes, posed in the body frame B).
+struct ScenarioBody {
+  double resolution = 0.0;                    ///< Point spacing, metres.
+  deform::PointBodySamplingParams sampling;   ///< include_empty, lattice range.
+  std::vector<deform::MaterialShape> shapes;  ///< `[pliant.body.box.*]`, `[pliant.body.cylinder.*]`.
+};
+
+/// A whole scenario, plain data. Every value was range-checked when read.
+struct Scenario {
+  std::string source;                               ///< File name it was read from.
+  ScenarioProblem problem;                          ///< `[problem]`.
+  std::vector<ScenarioMaterial> materials;          ///< Materials in file order (not `empty`).
+  std::optional<ScenarioGrid> grid;                 ///< Absent only with a `world` mesh.
+  std::vector<deform::MaterialShape> environment_shapes;  ///< World-frame shapes in file order.
+  std::optional<ScenarioBody> body;                 ///< Absent only with a `robot` mesh.
+};
+
+/// Reads `[problem]` and every `[pliant.*]` section of `ini` (marking them consumed) and
+/// leaves other sections (e.g. OMPL.app's `[benchmark]`, `[planner]`) to the caller.
+/// @throws ConfigError naming file, line, section, key and value for unknown `[pliant.*]`
+///         sections, unknown keys, missing keys and bad values.
+Scenario ReadScenario(const IniFile& ini);
+
+/// Parses scenario text (`name` stands in for the file name), applies `overrides`
+/// (`SECTION:KEY=VALUE`, see IniFile::ApplyOverrides) and reads it; any section other than
+/// `[problem]` and `[pliant.*]` is an error. @throws ConfigError.
+Scenario ParseScenario(const std::string& text, const std::string& name,
+                       const std::vector<std::string>& overrides = {});
+
+/// LoadScenario for a file path. @throws ConfigError (also for missing or unreadable files).
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// The environment grid: Empty everywhere, then the environment shapes in file order with the
+/// grid's padding (deform::RasterizeShapes). @throws ConfigError if the scenario uses a mesh
+/// world ("mesh worlds are not supported yet: <file>") or has no grid.
+std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildEnvironment(const Scenario& scenario);
+
+/// The body: PointBody::FromShapes of the body shapes. @throws ConfigError for a mesh robot or
+/// a missing body.
+std::shared_ptr<deform::PointBody> BuildBody(const Scenario& scenario);
+
+/// Bounds of the body origin's position: `volume` if given, else the world-frame bounding box
+/// of the grid. @throws ConfigError if neither exists.
+Eigen::AlignedBox3d PlanningVolume(const Scenario& scenario);
+
+}  // namespace pliant::io

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Helpers shared by the scenario reader's translation units (not installed, not API).
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <pliant/io/ini_file.h>
+#include <pliant/io/scenario.h>
+
+namespace pliant::io::internal {
+
+/// Parser options for scenario files: OMPL.app's [planner] keeps repeated keys.
+inline IniParseOptions ScenarioIniOptions() {
+  IniParseOptions options;
+  options.repeated_key_sections = {"planner"};
+  return options;
+}
+
+/// Three finite doubles as a vector.
+inline Eigen::Vector3d AsVector3d(const IniEntry& entry) {
+  const std::vector<double> v = entry.AsDoubles(3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+/// R = Rz(yaw) · Ry(pitch) · Rx(roll) for rpy = (roll, pitch, yaw), radians.
+inline Eigen::Matrix3d RollPitchYaw(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+/// Reads the [problem] section (scenario_problem.cc). @throws ConfigError.
+ScenarioProblem ReadProblem(const IniSection& section);
+
+}  // namespace pliant::io::internal

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// The shipped scenario files reproduce the in-code scenes of test/support/test_scenes.h cell
+/// for cell (all four triple-wall options via overrides), and multi_cost.cfg has the stored
+/// layout of the thesis data.
+#include <pliant/io/scenario.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <pliant_test/test_data.h>
+#include <support/test_scenes.h>
+
+namespace pliant::io {
+namespace {
+
+using deform::DeformationVoxel;
+
+std::string ScenarioFile(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+
+// Environment grids equal in geometry and in every cell; bodies equal point for point.
+void ExpectSameScene(const Scenario& scenario, const test::TestScene& expected) {
+  const auto environment = BuildEnvironment(scenario);
+  const grid::GridGeometry& g = environment->geometry();
+  const grid::GridGeometry& h = expected.environment->geometry();
+  ASSERT_EQ(g.dims(), h.dims());
+  EXPECT_EQ(g.resolution(), h.resolution());
+  EXPECT_TRUE(g.X_WG().isApprox(h.X_WG(), 0.0));
+  int differing = 0;
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    if ((*environment)[i] == (*expected.environment)[i]) continue;
+    if (++differing <= 5) ADD_FAILURE() << "cell " << g.IndexOf(i).transpose() << " differs";
+  }
+  EXPECT_EQ(differing, 0);
+
+  const auto body = BuildBody(scenario);
+  ASSERT_EQ(body->size(), expected.body->size());
+  for (int i = 0; i < body->size(); ++i) {
+    EXPECT_EQ(body->point(i), expected.body->point(i)) << "point " << i;
+    EXPECT_EQ(body->material(i), expected.body->material(i)) << "point " << i;
+  }
+  EXPECT_LT((scenario.problem.start.position - expected.start).norm(), 1e-12);
+  EXPECT_LT((scenario.problem.goal.position - expected.goal).norm(), 1e-12);
+}
+
+// Overrides selecting triple-wall option 0..3 (the file itself is option 1).
+std::vector<std::string> TripleWallOverrides(int option) {
+  std::vector<std::string> o;
+  if (option == 0 || option == 2)
+    o = {"pliant.material.wall:deformability=0", "pliant.material.wall:sensitivity=1"};
+  if (option == 2 || option == 3) {
+    o.push_back("pliant.material.puck:deformability=0.5");
+    o.push_back("pliant.material.puck:sensitivity=0.5");
+  }
+  return o;
+}
+
+TEST(ScenarioFiles, TripleWallMatchesTheSceneInCodeForAllFourOptions) {
+  for (int option = 0; option < 4; ++option) {
+    SCOPED_TRACE("option " + std::to_string(option));
+    const Scenario scenario = LoadScenario(ScenarioFile("triple_wall.cfg"), TripleWallOverrides(option));
+    EXPECT_EQ(scenario.problem.state_space, StateSpaceKind::kR3);
+    EXPECT_EQ(scenario.grid->out_of_bounds, deform::OutOfBoundsPolicy::kInfeasible);
+    ExpectSameScene(scenario, test::TripleWall(option));
+  }
+}
+
+TEST(ScenarioFiles, TripleWallDefaultIsOptionOne) {
+  const Scenario scenario = LoadScenario(ScenarioFile("triple_wall.cfg"));
+  const auto environment = BuildEnvironment(scenario);
+  // A wall cell of wall 2 (y 32, z 10, x 5) is soft; the puck's centre point is rigid.
+  EXPECT_EQ(environment->at({5, 32, 10}), (DeformationVoxel{0.5f, 0.5f, 1}));
+  EXPECT_EQ(environment->at({5, 32, 20}), DeformationVoxel::Empty());  // wall 2's top opening
+  EXPECT_EQ(environment->at({16, 14, 28}), DeformationVoxel::Empty());  // wall 1's tiny hole
+  EXPECT_EQ(environment->at({13, 14, 28}), (DeformationVoxel{0.5f, 0.5f, 1}));
+  const auto body = BuildBody(scenario);
+  EXPECT_EQ(body->size(), 9 * 9 * 3);
+}
+
+TEST(ScenarioFiles, ComparisonSeesTheOptions) {
+  // Option 1 (the file) and option 0 differ exactly in the wall cells' material.
+  const auto file = BuildEnvironment(LoadScenario(ScenarioFile("triple_wall.cfg")));
+  const auto option0 = test::TripleWall(0).environment;
+  int differing = 0, wall = 0;
+  for (std::int64_t i = 0; i < file->num_cells(); ++i) {
+    differing += (*file)[i] != (*option0)[i] ? 1 : 0;
+    wall += (*file)[i].object_id == 1 ? 1 : 0;
+  }
+  EXPECT_GT(wall, 0);
+  EXPECT_EQ(differing, wall);
+}
+
+TEST(ScenarioFiles, CubeWallMatchesTheSceneInCode) {
+  const Scenario scenario = LoadScenario(ScenarioFile("cube_wall.cfg"));
+  EXPECT_EQ(scenario.problem.state_space, StateSpaceKind::kSE3);
+  EXPECT_TRUE(scenario.problem.start.ToIsometry().linear().isIdentity(0.0));
+  ExpectSameScene(scenario, test::CubeWall(false));
+  // The overrides documented in the file give the rigid cube.
+  ExpectSameScene(LoadScenario(ScenarioFile("cube_wall.cfg"),
+                               {"pliant.material.cube:deformability=0", "pliant.material.core:sensitivity=1"}),
+                  test::CubeWall(true));
+}
+
+TEST(ScenarioFiles, CubeWallHoleWidthsInCells) {
+  const auto environment = BuildEnvironment(LoadScenario(ScenarioFile("cube_wall.cfg")));
+  const auto open_cells_along_x = [&](int x0, int x1) {
+    int open = 0;
+    for (int i = x0; i < x1; ++i) open += environment->at({i, 24, 23}) == DeformationVoxel::Empty() ? 1 : 0;
+    return open;
+  };
+  EXPECT_EQ(open_cells_along_x(0, 24), 6);    // hole A: 0.06 m, narrower than the 0.1 m cube
+  EXPECT_EQ(open_cells_along_x(24, 48), 12);  // hole B: 0.1125 m covers 12 cell centres
+}
+
+TEST(ScenarioFiles, MultiCostHasTheStoredLayout) {
+  const Scenario scenario = LoadScenario(ScenarioFile("multi_cost.cfg"));
+  const auto environment = BuildEnvironment(scenario);
+  ASSERT_EQ(environment->geometry().dims(), Eigen::Vector3i(30, 66, 12));
+  const DeformationVoxel cheap{0.25f, 0.25f, 1}, dear{0.5f, 0.5f, 2};
+  int cheap_cells = 0, dear_cells = 0, empty_in_walls = 0;
+  for (int k = 0; k < 12; ++k)
+    for (int j = 0; j < 66; ++j)
+      for (int i = 0; i < 30; ++i) {
+        const DeformationVoxel v = environment->at({i, j, k});
+        const bool wall1 = j >= 18 && j < 24, wall2 = j >= 42 && j < 48;
+        const bool hole = i >= 10 && i < 20 && k >= 5 && k < 10;
+        if (!wall1 && !wall2) {
+          EXPECT_EQ(v, DeformationVoxel::Empty());
+        } else if (hole) {
+          EXPECT_EQ(v, DeformationVoxel::Empty());
+          ++empty_in_walls;
+        } else {
+          const bool cheap_half = wall1 ? i < 15 : i >= 15;
+          EXPECT_EQ(v, cheap_half ? cheap : dear) << i << " " << j << " " << k;
+        }
+        cheap_cells += v == cheap ? 1 : 0;
+        dear_cells += v == dear ? 1 : 0;
+      }
+  EXPECT_EQ(empty_in_walls, 2 * 10 * 5 * 6);
+  EXPECT_EQ(cheap_cells, dear_cells);
+  EXPECT_EQ(cheap_cells + dear_cells, 2 * (30 * 12 - 50) * 6);
+
+  // L-shape: 243 lattice points, 135 rigid (i < 3 or j < 3 in the 9×9×3 robot grid).
+  const auto body = BuildBody(scenario);
+  ASSERT_EQ(body->size(), 243);
+  const double r = 0.008;
+  int rigid = 0;
+  for (int p = 0; p < body->size(); ++p) {
+    const Eigen::Vector3d q = body->point(p) / r;
+    const int i = static_cast<int>(std::lround(q.x())) + 5, j = static_cast<int>(std::lround(q.y())) + 5;
+    const bool arm = i < 3 || j < 3;
+    EXPECT_EQ(body->material(p), arm ? DeformationVoxel::Rigid(1.0f, 0) : DeformationVoxel::Empty());
+    rigid += body->material(p).is_rigid() ? 1 : 0;
+  }
+  EXPECT_EQ(rigid, 135);
+  EXPECT_LT((scenario.problem.start.position - Eigen::Vector3d(21.5, 6.5, 6.5) * r).norm(), 1e-12);
+  EXPECT_LT((scenario.problem.goal.position - Eigen::Vector3d(6.5, 57.5, 6.5) * r).norm(), 1e-12);
+}
+
+TEST(ScenarioFiles, EveryShippedScenarioLoadsAndBuilds) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PLIANT_TEST_DATA_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".cfg") continue;
+    SCOPED_TRACE(entry.path().string());
+    ++files;
+    const Scenario scenario = LoadScenario(entry.path().string());
+    EXPECT_EQ(scenario.problem.name, entry.path().stem().string());
+    EXPECT_NO_THROW(BuildEnvironment(scenario));
+    EXPECT_NO_THROW(BuildBody(scenario));
+    ASSERT_TRUE(scenario.problem.volume.has_value());
+    EXPECT_TRUE(scenario.problem.volume->contains(scenario.problem.start.position));
+  }
+  EXPECT_GE(files, 3);
+}
+
+TEST(ScenarioFiles, MutatedFilesThrowOnlyConfigErrors) {
+  std::ifstream in(ScenarioFile("triple_wall.cfg"));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string original = buffer.str();
+  std::string alphabet = "[]=#;:.,-+e0123456789 \n\tinfa";
+  alphabet.push_back('\0');
+  std::mt19937 rng(20170);
+  int accepted = 0, rejected = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    std::string text = original;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits; ++e) {
+      const std::size_t at = rng() % text.size();
+      const char c = alphabet[rng() % alphabet.size()];
+      switch (rng() % 3) {
+        case 0: text[at] = c; break;
+        case 1: text.insert(at, 1, c); break;
+        default: text.erase(at, 1); break;
+      }
+    }
+    try {
+      (void)ParseScenario(text, "mutated.cfg");
+      ++accepted;
+    } catch (const ConfigError& error) {
+      ++rejected;
+      EXPECT_EQ(std::string(error.what()).rfind("mutated.cfg", 0), 0u) << error.what();
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_EQ(accepted + rejected, 1000);
+}
+
+}  // namespace
+}  // namespace pliant::io
