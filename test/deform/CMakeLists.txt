@@ -1,1 +1,9 @@
 # Tests of the deform layer (one executable per file).
+pliant_add_test(deform_deformation_voxel_test deformation_voxel_test.cc)
+pliant_add_test(deform_pair_cost_test pair_cost_test.cc)
+pliant_add_test(deform_out_of_bounds_policy_test out_of_bounds_policy_test.cc)
+pliant_add_test(deform_material_shape_test material_shape_test.cc)
+pliant_add_test(deform_point_body_test point_body_test.cc)
+pliant_add_test(deform_deformation_cost_model_test deformation_cost_model_test.cc)
+pliant_add_test(deform_deformation_cost_model_gradient_test deformation_cost_model_gradient_test.cc)
+pliant_add_test(deform_path_cost_test path_cost_test.cc)

@@ -1,1 +1,6 @@
 # Tests of the grid layer (one executable per file).
+pliant_add_test(grid_geometry_test grid_geometry_test.cc)
+pliant_add_test(grid_voxel_grid_test voxel_grid_test.cc)
+pliant_add_test(grid_distance_transform_test distance_transform_test.cc)
+pliant_add_test(grid_signed_distance_field_test signed_distance_field_test.cc)
+pliant_add_test(grid_connected_components_test connected_components_test.cc)

@@ -6,7 +6,9 @@
 ///   charged again at every state the body overlaps it.
 /// - kSweptOnce (ISRR 2015 OMPL planner): each environment cell is charged at most once along
 ///   the path: after a state is charged, the cells it touched count as removed (empty) for the
-///   rest of the path. Within one state every point pays, so two points sharing a cell both pay.
+///   rest of the path (a removed rigid cell still makes rigid–rigid contact infeasible, and
+///   body points that are not material remove nothing). Within one state every point pays, so
+///   two points sharing a cell both pay.
 ///   For a motion whose start state was already paid by its parent, pass
 ///   charge_first_state = false: the first state's cells are removed without being charged.
 #pragma once
@@ -65,14 +67,18 @@ inline PathCost EvaluatePathCost(const DeformationCostModel& model, const std::v
         return;
       }
       const bool gone = in && removed.count(linear) > 0;
-      const DeformationVoxel e = !in ? outside : (gone ? DeformationVoxel::Empty() : env[linear]);
+      // A removed cell costs nothing more, but a rigid one still blocks rigid points (D 0, S 0).
+      const DeformationVoxel removed_voxel =
+          gone && env[linear].is_rigid() ? DeformationVoxel::Rigid(0.0f) : DeformationVoxel::Empty();
+      const DeformationVoxel e = !in ? outside : (gone ? removed_voxel : env[linear]);
       const std::optional<double> c = PairCost(e, body.material(i));
       if (!c) {
         feasible = false;
         return;
       }
       state_cost += *c;
-      if (in && !gone && e.is_material()) touched.push_back(linear);
+      // Only body material deforms a cell; empty lattice points pass without removing it.
+      if (in && !gone && e.is_material() && body.material(i).is_material()) touched.push_back(linear);
     });
     if (!feasible) return PathCost{false, 0.0};
     if (charge) result.cost += state_cost;

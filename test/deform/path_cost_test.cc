@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Tests of EvaluatePathCost: per-state and swept-once totals computed by hand, first-state
+/// handling, infeasibility, and kSweptOnce <= kPerState on random paths in the thesis scenes.
+#include <pliant/deform/path_cost.h>
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <pliant/core/random.h>
+
+#include "support/eigen_test_helpers.h"
+#include "support/test_scenes.h"
+
+namespace pliant::deform {
+namespace {
+
+using grid::GridGeometry;
+using grid::GridIndex;
+using Grid = grid::VoxelGrid<DeformationVoxel>;
+
+const DeformationVoxel kSoftWall{0.5f, 0.5f, 1};
+const DeformationVoxel kRigidBody{0.0f, 1.0f, 0};
+
+Eigen::Isometry3d At(const Eigen::Vector3d& p) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = p;
+  return X;
+}
+
+// A 10×3×3 grid of 1 m cells; `wall` fills cells x ∈ [4, 7) (a 3-cell slab) or the given range.
+std::shared_ptr<Grid> SlabEnvironment(const DeformationVoxel& wall, int lo = 4, int hi = 7) {
+  auto env = std::make_shared<Grid>(GridGeometry(Eigen::Isometry3d::Identity(), 1.0, GridIndex(10, 3, 3)),
+                                    DeformationVoxel::Empty());
+  for (int x = lo; x < hi; ++x)
+    for (int y = 0; y < 3; ++y)
+      for (int z = 0; z < 3; ++z) env->mutable_at(GridIndex(x, y, z)) = wall;
+  return env;
+}
+
+// A body of points at (0,0,0), (1,0,0), ... with the given materials.
+std::shared_ptr<PointBody> RowBody(const std::vector<DeformationVoxel>& materials) {
+  std::vector<Eigen::Vector3d> points;
+  for (std::size_t i = 0; i < materials.size(); ++i) points.emplace_back(static_cast<double>(i), 0, 0);
+  return std::make_shared<PointBody>(points, materials);
+}
+
+// Body origin at the centre of cell (k, 1, 1), for k in [first, last].
+std::vector<Eigen::Isometry3d> StepsAlongX(int first, int last) {
+  std::vector<Eigen::Isometry3d> poses;
+  if (first <= last) {
+    for (int k = first; k <= last; ++k) poses.push_back(At(Eigen::Vector3d(k + 0.5, 1.5, 1.5)));
+  } else {
+    for (int k = first; k >= last; --k) poses.push_back(At(Eigen::Vector3d(k + 0.5, 1.5, 1.5)));
+  }
+  return poses;
+}
+
+DeformationCostModel Model(std::shared_ptr<Grid> env, std::shared_ptr<PointBody> body,
+                           OutOfBoundsPolicy policy = OutOfBoundsPolicy::kInfeasible) {
+  DeformationCostModelParams params;
+  params.out_of_bounds = policy;
+  return DeformationCostModel(std::move(env), std::move(body), params);
+}
+
+// Two rigid points one cell apart step through a 3-cell soft slab (each pair costs S_e 0.5).
+// Points in the slab per state k = 0..8: 0 0 0 1 2 2 1 0 0.
+TEST(EvaluatePathCost, HandComputedTotalsThroughASoftSlab) {
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody, kRigidBody}));
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(0, 8);
+  const double per_state[9] = {0, 0, 0, 0.5, 1.0, 1.0, 0.5, 0, 0};
+  for (int k = 0; k < 9; ++k) EXPECT_EQ(model.EvaluateState(path[static_cast<std::size_t>(k)]).cost, per_state[k]);
+  const PathCost a = EvaluatePathCost(model, path, PathCostVariant::kPerState);
+  EXPECT_TRUE(a.feasible);
+  EXPECT_EQ(a.cost, 3.0);  // 6 point-cell overlaps × 0.5
+  // Each of the three slab cells along the row is charged once.
+  const PathCost b = EvaluatePathCost(model, path, PathCostVariant::kSweptOnce);
+  EXPECT_TRUE(b.feasible);
+  EXPECT_EQ(b.cost, 1.5);
+}
+
+TEST(EvaluatePathCost, SoftBodyThroughSoftSlab) {
+  // Soft/soft: 0.5·0.5 + 0.5·1 = 0.75 per pair. A 3-point body over k = 1..7.
+  const DeformationVoxel soft_body{0.5f, 1.0f, 0};
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), RowBody({soft_body, soft_body, soft_body}));
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(1, 7);
+  // Overlaps per state k = 1..7: 0 1 2 3 2 1 0 = 9.
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState).cost, 9 * 0.75);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce).cost, 3 * 0.75);
+}
+
+TEST(EvaluatePathCost, ChargeFirstStateFalseSkipsTheFirstStatesCost) {
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody, kRigidBody}));
+  // Start at k = 4 (cells 4, 5 in the slab), continue to k = 8.
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(4, 8);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState, true).cost, 3.0 - 0.5);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState, false).cost, 1.5);  // 1.0 + 0.5
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, true).cost, 1.5);
+  // Cells 4 and 5 were paid by the parent motion: only cell 6 is left.
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, false).cost, 0.5);
+  // A single-state motion whose start is not charged costs nothing.
+  EXPECT_EQ(EvaluatePathCost(model, StepsAlongX(5, 5), PathCostVariant::kSweptOnce, false).cost, 0.0);
+  EXPECT_EQ(EvaluatePathCost(model, StepsAlongX(5, 5), PathCostVariant::kPerState, false).cost, 0.0);
+}
+
+TEST(EvaluatePathCost, RevisitingCellsChargesPerStateAgainButSweptOnceNot) {
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody, kRigidBody}));
+  std::vector<Eigen::Isometry3d> path = StepsAlongX(4, 5);
+  const std::vector<Eigen::Isometry3d> back = StepsAlongX(4, 5);
+  path.insert(path.end(), back.begin(), back.end());  // 4, 5, 4, 5
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState).cost, 4.0);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce).cost, 1.5);  // cells 4, 5, 6
+}
+
+TEST(EvaluatePathCost, TwoPointsInOneCellBothPayWithinAState) {
+  auto body = std::make_shared<PointBody>(std::vector<Eigen::Vector3d>{{0, 0, 0}, {0.3, 0, 0}},
+                                          std::vector<DeformationVoxel>{kRigidBody, kRigidBody});
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), body);
+  const std::vector<Eigen::Isometry3d> path = {At(Eigen::Vector3d(4.2, 1.5, 1.5))};
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce).cost, 1.0);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState).cost, 1.0);
+}
+
+TEST(EvaluatePathCost, EmptyPathIsFreeAndFeasible) {
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody}));
+  for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce})
+    for (bool first : {true, false}) {
+      const PathCost c = EvaluatePathCost(model, {}, v, first);
+      EXPECT_TRUE(c.feasible);
+      EXPECT_EQ(c.cost, 0.0);
+    }
+}
+
+TEST(EvaluatePathCost, AnInfeasibleStateMakesThePathInfeasible) {
+  // Rigid against rigid.
+  const DeformationCostModel rigid = Model(SlabEnvironment(DeformationVoxel::Rigid(1.0f, 1)), RowBody({kRigidBody}));
+  // Outside the grid under kInfeasible (the path runs past x = 10).
+  const DeformationCostModel soft = Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody}));
+  std::vector<Eigen::Isometry3d> nan_path = StepsAlongX(0, 3);
+  nan_path[2].translation().z() = std::numeric_limits<double>::quiet_NaN();
+  for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce}) {
+    for (bool first : {true, false}) {
+      const PathCost a = EvaluatePathCost(rigid, StepsAlongX(0, 8), v, first);
+      EXPECT_FALSE(a.feasible);
+      EXPECT_EQ(a.cost, 0.0);
+      EXPECT_FALSE(EvaluatePathCost(soft, StepsAlongX(5, 10), v, first).feasible);
+      EXPECT_FALSE(EvaluatePathCost(soft, nan_path, v, first).feasible);
+      // The first state counts for feasibility even when its cost is not charged.
+      EXPECT_FALSE(EvaluatePathCost(rigid, StepsAlongX(5, 8), v, first).feasible);
+    }
+    EXPECT_TRUE(EvaluatePathCost(soft, StepsAlongX(0, 9), v).feasible);
+  }
+}
+
+// A body whose soft leading point meets a rigid cell first, and whose rigid trailing point
+// reaches the same cell one step later: that later state is infeasible (rigid–rigid), whatever
+// the earlier state did to the cell.
+TEST(EvaluatePathCost, RigidCellsStayRigidAfterBeingTouched) {
+  const DeformationVoxel soft_body{0.5f, 1.0f, 0};
+  const DeformationCostModel model =
+      Model(SlabEnvironment(DeformationVoxel::Rigid(1.0f, 1), 5, 6), RowBody({kRigidBody, soft_body}));
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(2, 5);
+  EXPECT_TRUE(model.IsFeasible(path[2]));   // k = 4: the soft point is in the rigid cell, paying S_r 1
+  EXPECT_FALSE(model.IsFeasible(path[3]));  // k = 5: the rigid point is in it
+  EXPECT_FALSE(EvaluatePathCost(model, path, PathCostVariant::kPerState).feasible);
+  EXPECT_FALSE(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce).feasible);
+  // Up to k = 4 the path is feasible and charges the soft point's deformation once.
+  const std::vector<Eigen::Isometry3d> before = StepsAlongX(2, 4);
+  EXPECT_EQ(EvaluatePathCost(model, before, PathCostVariant::kSweptOnce).cost, 1.0);
+}
+
+// Points that do not deform anything (empty points of a bounding lattice) do not remove cells.
+TEST(EvaluatePathCost, EmptyBodyPointsDoNotRemoveCells) {
+  const DeformationCostModel model =
+      Model(SlabEnvironment(kSoftWall, 5, 6), RowBody({kRigidBody, DeformationVoxel::Empty()}));
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(3, 6);
+  // k = 4: only the empty point is in the slab (free); k = 5: the rigid point pays 0.5.
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kPerState).cost, 0.5);
+  EXPECT_EQ(EvaluatePathCost(model, path, PathCostVariant::kSweptOnce).cost, 0.5);
+}
+
+TEST(EvaluatePathCost, OutOfBoundsRigidChargesSoftPointsEveryState) {
+  // Outside counts as rigid: the soft point past x = 10 pays its own S (1) at every state;
+  // there is no cell to remove.
+  const DeformationVoxel soft_body{0.5f, 1.0f, 0};
+  const DeformationCostModel model =
+      Model(SlabEnvironment(kSoftWall, 0, 0), RowBody({DeformationVoxel::Empty(), soft_body}), OutOfBoundsPolicy::kRigid);
+  const std::vector<Eigen::Isometry3d> path = StepsAlongX(9, 9);
+  const std::vector<Eigen::Isometry3d> three = {path[0], path[0], path[0]};
+  EXPECT_EQ(EvaluatePathCost(model, three, PathCostVariant::kPerState).cost, 3.0);
+  EXPECT_EQ(EvaluatePathCost(model, three, PathCostVariant::kSweptOnce).cost, 3.0);
+}
+
+// Dense straight-line paths in the thesis scenes: kSweptOnce <= kPerState, same feasibility,
+// and equality for a single state.
+TEST(EvaluatePathCost, SweptOnceNeverExceedsPerStateOnRandomPaths) {
+  struct Case {
+    test::TestScene scene;
+    Eigen::Vector3d lo, hi;
+  };
+  const Case cases[] = {{test::CubeWall(false), Eigen::Vector3d(0.08, 0.08, 0.1), Eigen::Vector3d(0.40, 0.40, 0.38)},
+                        {test::TripleWall(3), Eigen::Vector3d(0.04, 0.04, 0.04), Eigen::Vector3d(0.20, 0.49, 0.20)},
+                        {test::TripleWall(1), Eigen::Vector3d(0.04, 0.04, 0.04), Eigen::Vector3d(0.20, 0.49, 0.20)}};
+  core::Rng rng(17);
+  for (const Case& c : cases) {
+    const DeformationCostModel model(c.scene.environment, c.scene.body);
+    int paying = 0, strictly_less = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      const Eigen::Isometry3d a = test::RandomPose(&rng, c.lo, c.hi), b = test::RandomPose(&rng, c.lo, c.hi);
+      std::vector<Eigen::Isometry3d> path;
+      const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+      for (int k = 0; k <= 60; ++k) {
+        const double s = k / 60.0;
+        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+        X.linear() = qa.slerp(s, qb).toRotationMatrix();
+        X.translation() = (1 - s) * a.translation() + s * b.translation();
+        path.push_back(X);
+      }
+      for (bool first : {true, false}) {
+        const PathCost per_state = EvaluatePathCost(model, path, PathCostVariant::kPerState, first);
+        const PathCost swept = EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, first);
+        ASSERT_EQ(per_state.feasible, swept.feasible) << "trial " << trial;
+        EXPECT_LE(swept.cost, per_state.cost + 1e-9);
+        EXPECT_GE(swept.cost, 0.0);
+        if (first && per_state.feasible && per_state.cost > 0) ++paying;
+        if (first && swept.cost < per_state.cost) ++strictly_less;
+      }
+      const std::vector<Eigen::Isometry3d> single = {a};
+      EXPECT_EQ(EvaluatePathCost(model, single, PathCostVariant::kSweptOnce).cost,
+                EvaluatePathCost(model, single, PathCostVariant::kPerState).cost);
+    }
+    EXPECT_GT(paying, 5);
+    EXPECT_GT(strictly_less, 5);
+  }
+}
+
+}  // namespace
+}  // namespace pliant::deform
