@@ -2,6 +2,7 @@ add_library(pliant_ompl
   deformation_motion_validator.cc
   deformation_objectives.cc
   deformation_validity_checker.cc
+  motion_sampler.cc
   planner_registry.cc
   rigid_body_space.cc)
 add_library(pliant::ompl ALIAS pliant_ompl)
@@ -9,3 +10,6 @@ set_target_properties(pliant_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME pliant
 # OMPL types appear in this layer's public headers by design (it is the OMPL seam).
 target_link_libraries(pliant_ompl PUBLIC pliant pliant_io pliant_ompl_dep)
 pliant_set_warnings(pliant_ompl)
+
+# Scenario → OMPL problem (uses pliant::io).
+target_sources(pliant_ompl PRIVATE scenario_problem.cc)

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Umbrella header of the `ompl_bridge` layer: the deformation cost model behind OMPL's seams.
+#pragma once
+
+#include <pliant/ompl_bridge/deformation_motion_validator.h>
+#include <pliant/ompl_bridge/deformation_objectives.h>
+#include <pliant/ompl_bridge/deformation_validity_checker.h>
+#include <pliant/ompl_bridge/motion_sampler.h>
+#include <pliant/ompl_bridge/planner_registry.h>
+#include <pliant/ompl_bridge/rigid_body_space.h>

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// OMPL state spaces for a rigid body (R^3, SE(2), SE(3)) and the map from their states to the
+/// body pose X_WB that the deformation cost model evaluates.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Geometry>
+#include <ompl/base/State.h>
+#include <ompl/base/StateSpace.h>
+
+namespace pliant::ompl_bridge {
+
+/// Configuration space of a rigid body.
+enum class RigidBodySpace {
+  kTranslation3,  ///< R^3: translation only, orientation fixed ("r3").
+  kSE2,           ///< SE(2): (x, y, yaw) in a horizontal plane at a fixed height ("se2").
+  kSE3,           ///< SE(3): translation and unit quaternion ("se3").
+};
+
+/// "r3", "se2" or "se3".
+std::string ToString(RigidBodySpace space);
+
+/// Inverse of ToString (case-insensitive, surrounding blanks ignored).
+/// @throws std::invalid_argument naming the value and the accepted names.
+RigidBodySpace ParseRigidBodySpace(const std::string& name);
+
+/// An OMPL state space of the given kind with translation bounds. SE(2) uses the x and y rows
+/// of the box only (its z is the plane height of the RigidBodyStateMap).
+/// @throws std::invalid_argument if a used bound is not finite or min >= max (naming the axis).
+ompl::base::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds);
+
+/// Converts states of a MakeRigidBodyStateSpace space to body poses and back.
+///
+/// - R^3: X_WB = (x, y, z) with the fixed orientation R_WB.
+/// - SE(2): X_WB = Translation(x, y, plane_z) · Rz(yaw).
+/// - SE(3): X_WB = Translation(x, y, z) · R(q), q normalised (a zero or non-finite quaternion
+///   gives a non-finite pose, which the cost model reports as infeasible).
+///
+/// Immutable; safe to share between threads.
+class RigidBodyStateMap final {
+ public:
+  /// @param space kind of the state space; @param plane_z height of the SE(2) plane (metres);
+  /// @param fixed_orientation R_WB used for R^3 (normalised here).
+  /// @throws std::invalid_argument if plane_z is not finite or the quaternion is not finite or zero.
+  explicit RigidBodyStateMap(RigidBodySpace space, double plane_z = 0.0,
+                             const Eigen::Quaterniond& fixed_orientation = Eigen::Quaterniond::Identity());
+
+  /// X_WB of `state` (a state of a space of kind space()).
+  Eigen::Isometry3d ToPose(const ompl::base::State* state) const;
+  /// Writes X_WB into `state`: R^3 drops the orientation, SE(2) drops z and keeps the yaw of
+  /// the body x axis projected on the plane, SE(3) keeps everything.
+  void FromPose(const Eigen::Isometry3d& X_WB, ompl::base::State* state) const;
+
+  /// Angle (radians) of the rotation R_W(a)^T R_W(b) between two states (0 for R^3; the
+  /// shortest yaw difference for SE(2); 2·acos|⟨q_a, q_b⟩| for SE(3)).
+  double RotationAngle(const ompl::base::State* a, const ompl::base::State* b) const;
+
+  /// @throws std::invalid_argument unless `space` is what MakeRigidBodyStateSpace builds for
+  ///         space() (RealVectorStateSpace of dimension 3, SE2StateSpace, SE3StateSpace).
+  void CheckCompatible(const ompl::base::StateSpace& space) const;
+
+  /// Kind of state space.
+  RigidBodySpace space() const { return space_; }
+  /// Height of the SE(2) plane.
+  double plane_z() const { return plane_z_; }
+  /// Orientation used for R^3.
+  const Eigen::Quaterniond& fixed_orientation() const { return fixed_orientation_; }
+
+ private:
+  RigidBodySpace space_;
+  double plane_z_;
+  Eigen::Quaterniond fixed_orientation_;
+};
+
+}  // namespace pliant::ompl_bridge

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Implementation of deformation_objectives.h.
+#include <pliant/ompl_bridge/deformation_objectives.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <pliant/core/error.h>
+
+namespace pliant::ompl_bridge {
+namespace ob = ompl::base;
+
+namespace {
+
+const deform::DeformationCostModel& Checked(const std::shared_ptr<const deform::DeformationCostModel>& model,
+                                            const char* who) {
+  PLIANT_THROW_UNLESS(model != nullptr, who << ": model is null");
+  return *model;
+}
+
+const ob::SpaceInformation* Checked(const ob::SpaceInformationPtr& si, const char* who) {
+  PLIANT_THROW_UNLESS(si != nullptr, who << ": space information is null");
+  return si.get();
+}
+
+/// c(s) or +inf if infeasible.
+double StateCostOrInfinity(const deform::DeformationCostModel& model, const RigidBodyStateMap& map,
+                           const ob::State* s) {
+  const deform::StateCost c = model.EvaluateState(map.ToPose(s));
+  return c.feasible ? c.cost : std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
+// ----------------------------------------------------------------------------------------------
+DeformationIntegralObjective::DeformationIntegralObjective(const ob::SpaceInformationPtr& si,
+                                                           std::shared_ptr<const deform::DeformationCostModel> model,
+                                                           const RigidBodyStateMap& map, double resolution)
+    : StateCostIntegralObjective(si, /*enableMotionCostInterpolation=*/true),
+      model_(std::move(model)),
+      sampler_(Checked(si, "DeformationIntegralObjective"), Checked(model_, "DeformationIntegralObjective"), map,
+               resolution) {
+  description_ = "Deformation Integral";
+}
+
+ob::Cost DeformationIntegralObjective::stateCost(const ob::State* s) const {
+  return ob::Cost(StateCostOrInfinity(*model_, sampler_.map(), s));
+}
+
+ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const double step = si_->distance(s1, s2) / sampler_.SegmentCount(s1, s2);
+  double total = 0.0, previous = 0.0;
+  const bool feasible = sampler_.VisitSubStates(s1, s2, [&](unsigned k, unsigned, const ob::State* s) {
+    const double c = StateCostOrInfinity(*model_, sampler_.map(), s);
+    if (std::isinf(c)) return false;
+    if (k > 0) total += 0.5 * (previous + c) * step;
+    previous = c;
+    return true;
+  });
+  return feasible ? ob::Cost(total) : infiniteCost();
+}
+
+// ----------------------------------------------------------------------------------------------
+DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr& si,
+                                                   std::shared_ptr<const deform::DeformationCostModel> model,
+                                                   const RigidBodyStateMap& map, double path_length_weight,
+                                                   double resolution)
+    : MechanicalWorkOptimizationObjective(si, path_length_weight),
+      model_(std::move(model)),
+      sampler_(Checked(si, "DeformationWorkObjective"), Checked(model_, "DeformationWorkObjective"), map,
+               resolution) {
+  PLIANT_THROW_UNLESS(std::isfinite(path_length_weight) && path_length_weight >= 0.0,
+                      "DeformationWorkObjective: path_length_weight must be finite and >= 0, got "
+                          << path_length_weight);
+  description_ = "Deformation Work";
+}
+
+ob::Cost DeformationWorkObjective::stateCost(const ob::State* s) const {
+  return ob::Cost(StateCostOrInfinity(*model_, sampler_.map(), s));
+}
+
+ob::Cost DeformationWorkObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  double work = 0.0, previous = 0.0;
+  const bool feasible = sampler_.VisitSubStates(s1, s2, [&](unsigned k, unsigned, const ob::State* s) {
+    const double c = StateCostOrInfinity(*model_, sampler_.map(), s);
+    if (std::isinf(c)) return false;
+    if (k > 0) work += std::max(c - previous, 0.0);
+    previous = c;
+    return true;
+  });
+  if (!feasible) return infiniteCost();
+  return ob::Cost(work + pathLengthWeight_ * si_->distance(s1, s2));
+}
+
+// ----------------------------------------------------------------------------------------------
+WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInformationPtr& si,
+                                                           std::shared_ptr<const deform::DeformationCostModel> model,
+                                                           const RigidBodyStateMap& map, double p,
+                                                           deform::PathCostVariant variant, double resolution)
+    : OptimizationObjective(si),
+      model_(std::move(model)),
+      sampler_(Checked(si, "WeightedDeformationObjective"), Checked(model_, "WeightedDeformationObjective"), map,
+               resolution),
+      p_(p),
+      variant_(variant) {
+  PLIANT_THROW_UNLESS(p >= 0.0 && p <= 1.0, "WeightedDeformationObjective: p must be in [0, 1], got " << p);
+  PLIANT_THROW_UNLESS(variant == deform::PathCostVariant::kPerState || variant == deform::PathCostVariant::kSweptOnce,
+                      "WeightedDeformationObjective: invalid path-cost variant " << static_cast<int>(variant));
+  std::ostringstream description;
+  description << "Weighted Deformation (p " << p << ", "
+              << (variant == deform::PathCostVariant::kPerState ? "per state" : "swept once") << ")";
+  description_ = description.str();
+}
+
+ob::Cost WeightedDeformationObjective::stateCost(const ob::State* s) const {
+  const double c = StateCostOrInfinity(*model_, sampler_.map(), s);
+  return std::isinf(c) ? infiniteCost() : ob::Cost(p_ * c);
+}
+
+ob::Cost WeightedDeformationObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const deform::PathCost d = deform::EvaluatePathCost(*model_, sampler_.Poses(s1, s2), variant_,
+                                                      /*charge_first_state=*/false);
+  if (!d.feasible) return infiniteCost();
+  return ob::Cost((1.0 - p_) * si_->distance(s1, s2) + p_ * d.cost);
+}
+
+ob::Cost WeightedDeformationObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
+  return ob::Cost((1.0 - p_) * si_->distance(s1, s2));
+}
+
+bool WeightedDeformationObjective::isSymmetric() const {
+  return p_ == 0.0 && OptimizationObjective::isSymmetric();
+}
+
+}  // namespace pliant::ompl_bridge

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Implementation of planner_registry.h.
+#include <pliant/ompl_bridge/planner_registry.h>
+
+#include <algorithm>
+#include <cctype>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+#include <ompl/geometric/planners/cforest/CForest.h>
+#include <ompl/geometric/planners/est/BiEST.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/est/ProjEST.h>
+#include <ompl/geometric/planners/fmt/BFMT.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/kpiece/LBKPIECE1.h>
+#include <ompl/geometric/planners/pdst/PDST.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/prm/SPARStwo.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/LazyRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTXstatic.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+#include <ompl/geometric/planners/rrt/pRRT.h>
+#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/geometric/planners/sbl/pSBL.h>
+#include <ompl/geometric/planners/sst/SST.h>
+#include <ompl/geometric/planners/stride/STRIDE.h>
+
+#include <pliant/core/error.h>
+
+namespace pliant::ompl_bridge {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+std::string Lowercase(const std::string& s) {
+  std::string out = s;
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+std::string Trim(const std::string& s) {
+  const auto blank = [](unsigned char c) { return std::isspace(c) != 0; };
+  auto begin = std::find_if_not(s.begin(), s.end(), blank);
+  auto end = std::find_if_not(s.rbegin(), std::string::const_reverse_iterator(begin), blank).base();
+  return std::string(begin, end);
+}
+
+template <typename Range>
+std::string Join(const Range& names) {
+  std::ostringstream out;
+  bool first = true;
+  for (const std::string& n : names) {
+    out << (first ? "" : ", ") << n;
+    first = false;
+  }
+  return out.str();
+}
+
+template <typename T>
+ob::PlannerAllocator Make() {
+  return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<T>(si); };
+}
+
+}  // namespace
+
+PlannerRegistry PlannerRegistry::Default() {
+  PlannerRegistry r;
+  r.Register("trrt", Make<og::TRRT>());
+  r.Register("bitrrt", Make<og::BiTRRT>());
+  r.Register("lbtrrt", Make<og::LBTRRT>());
+  r.Register("rrtstar", Make<og::RRTstar>());
+  r.Register("informedrrtstar", Make<og::InformedRRTstar>());
+  r.Register("sorrtstar", Make<og::SORRTstar>());
+  r.Register("rrtsharp", Make<og::RRTsharp>());
+  r.Register("rrtxstatic", Make<og::RRTXstatic>());
+  r.Register("prmstar", Make<og::PRMstar>());
+  r.Register("prm", Make<og::PRM>());
+  r.Register("lazyprm", Make<og::LazyPRM>());
+  r.Register("lazyprmstar", Make<og::LazyPRMstar>());
+  r.Register("rrtconnect", Make<og::RRTConnect>());
+  r.Register("rrt", Make<og::RRT>());
+  r.Register("lazyrrt", Make<og::LazyRRT>());
+  r.Register("est", Make<og::EST>());
+  r.Register("biest", Make<og::BiEST>());
+  r.Register("projest", Make<og::ProjEST>());
+  r.Register("kpiece", Make<og::KPIECE1>());
+  r.Register("bkpiece", Make<og::BKPIECE1>());
+  r.Register("lbkpiece", Make<og::LBKPIECE1>());
+  r.Register("sbl", Make<og::SBL>());
+  r.Register("stride", Make<og::STRIDE>());
+  r.Register("pdst", Make<og::PDST>());
+  r.Register("fmt", Make<og::FMT>());
+  r.Register("bfmt", Make<og::BFMT>());
+  r.Register("bitstar", Make<og::BITstar>());
+  r.Register("abitstar", Make<og::ABITstar>());
+  r.Register("aitstar", Make<og::AITstar>());
+  r.Register("sst", Make<og::SST>());
+  r.Register("spars", Make<og::SPARS>());
+  r.Register("spars2", Make<og::SPARStwo>());
+  r.Register("prrt", Make<og::pRRT>());
+  r.Register("psbl", Make<og::pSBL>());
+  r.Register("cforest", Make<og::CForest>());
+  return r;
+}
+
+void PlannerRegistry::Register(const std::string& name, ob::PlannerAllocator allocator) {
+  const std::string key = Lowercase(Trim(name));
+  PLIANT_THROW_UNLESS(!key.empty(), "PlannerRegistry::Register: empty planner name '" << name << "'");
+  PLIANT_THROW_UNLESS(static_cast<bool>(allocator), "PlannerRegistry::Register: empty allocator for '" << key << "'");
+  PLIANT_THROW_UNLESS(allocators_.count(key) == 0,
+                      "PlannerRegistry::Register: planner '" << key << "' is already registered");
+  allocators_.emplace(key, std::move(allocator));
+}
+
+bool PlannerRegistry::Contains(const std::string& name) const {
+  return allocators_.count(Lowercase(Trim(name))) > 0;
+}
+
+ob::PlannerPtr PlannerRegistry::Allocate(const std::string& name, const ob::SpaceInformationPtr& si,
+                                         const std::map<std::string, std::string>& params) const {
+  const std::string key = Lowercase(Trim(name));
+  const auto it = allocators_.find(key);
+  PLIANT_THROW_UNLESS(it != allocators_.end(),
+                      "PlannerRegistry: unknown planner '" << name << "' (known: " << Join(Names()) << ")");
+  PLIANT_THROW_UNLESS(si != nullptr, "PlannerRegistry: space information is null for planner '" << key << "'");
+  ob::PlannerPtr planner = it->second(si);
+  PLIANT_THROW_UNLESS(planner != nullptr, "PlannerRegistry: the allocator of '" << key << "' returned null");
+  ob::ParamSet& set = planner->params();
+  for (const auto& [raw_key, raw_value] : params) {
+    const std::string param = Trim(raw_key);
+    const std::string value = Trim(raw_value);
+    if (!set.hasParam(param)) {
+      std::vector<std::string> known;
+      set.getParamNames(known);
+      std::sort(known.begin(), known.end());
+      PLIANT_THROW_UNLESS(false, "PlannerRegistry: planner '" << key << "' has no parameter '" << param
+                                                              << "' (its parameters: " << Join(known) << ")");
+    }
+    bool accepted = false;
+    std::string reason = "OMPL rejected the value";
+    try {
+      accepted = set.setParam(param, value);
+    } catch (const std::exception& e) {  // ompl::stod throws std::runtime_error for non-numbers.
+      reason = e.what();
+    }
+    PLIANT_THROW_UNLESS(accepted, "PlannerRegistry: planner '" << key << "' parameter '" << param << "': invalid value '"
+                                                               << value << "' (" << reason << ")");
+  }
+  return planner;
+}
+
+std::vector<std::string> PlannerRegistry::Names() const {
+  std::vector<std::string> names;
+  names.reserve(allocators_.size());
+  for (const auto& entry : allocators_) names.push_back(entry.first);
+  return names;
+}
+
+}  // namespace pliant::ompl_bridge

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pliant/ompl_bridge/scenario_problem.h>
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include <ompl/base/goals/GoalState.h>
+
+#include <pliant/ompl_bridge/deformation_motion_validator.h>
+#include <pliant/ompl_bridge/deformation_objectives.h>
+#include <pliant/ompl_bridge/deformation_validity_checker.h>
+#include <pliant/ompl_bridge/motion_sampler.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace pliant::ompl_bridge {
+namespace {
+
+RigidBodySpace ToRigidBodySpace(io::StateSpaceKind kind) {
+  switch (kind) {
+    case io::StateSpaceKind::kR3: return RigidBodySpace::kTranslation3;
+    case io::StateSpaceKind::kSE2: return RigidBodySpace::kSE2;
+    case io::StateSpaceKind::kSE3: return RigidBodySpace::kSE3;
+  }
+  throw std::invalid_argument("unknown state space kind");
+}
+
+std::string DescribeInfeasible(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X_WB) {
+  const deform::StateCost c = model.EvaluateState(X_WB);
+  std::ostringstream os;
+  os << "body at (" << X_WB.translation().transpose() << "): " << c.num_infeasible_points
+     << " rigid-rigid points, " << c.num_out_of_bounds_points << " points outside the grid (policy "
+     << deform::ToString(model.params().out_of_bounds) << ")";
+  return os.str();
+}
+
+}  // namespace
+
+ObjectiveKind ParseObjectiveKind(const std::string& name) {
+  if (name == "auto") return ObjectiveKind::kAuto;
+  if (name == "weighted") return ObjectiveKind::kWeighted;
+  if (name == "work") return ObjectiveKind::kWork;
+  if (name == "integral") return ObjectiveKind::kIntegral;
+  throw std::invalid_argument("objective must be auto, weighted, work or integral, got '" + name + "'");
+}
+
+std::string ToString(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::kAuto: return "auto";
+    case ObjectiveKind::kWeighted: return "weighted";
+    case ObjectiveKind::kWork: return "work";
+    case ObjectiveKind::kIntegral: return "integral";
+  }
+  return "?";
+}
+
+ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_name) {
+  if (kind != ObjectiveKind::kAuto) return kind;
+  const bool trrt_family = planner_name == "trrt" || planner_name == "bitrrt" || planner_name == "lbtrrt";
+  return trrt_family ? ObjectiveKind::kWork : ObjectiveKind::kWeighted;
+}
+
+ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const ob::SpaceInformationPtr& si,
+                                                      std::shared_ptr<const deform::DeformationCostModel> model,
+                                                      const RigidBodyStateMap& map, double p,
+                                                      deform::PathCostVariant variant) {
+  switch (kind) {
+    case ObjectiveKind::kWeighted:
+      return std::make_shared<WeightedDeformationObjective>(si, std::move(model), map, p, variant);
+    case ObjectiveKind::kWork: return std::make_shared<DeformationWorkObjective>(si, std::move(model), map);
+    case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, std::move(model), map);
+    case ObjectiveKind::kAuto: break;
+  }
+  throw std::invalid_argument("MakeDeformationObjective: resolve ObjectiveKind::kAuto first (ResolveObjective)");
+}
+
+DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options) {
+  PLIANT_THROW_UNLESS(options.p >= 0.0 && options.p <= 1.0, "Pareto weight p must be in [0, 1], got " << options.p);
+  const io::ScenarioProblem& problem = scenario.problem;
+  deform::DeformationCostModelParams params;
+  params.out_of_bounds = scenario.grid ? scenario.grid->out_of_bounds : deform::OutOfBoundsPolicy::kInfeasible;
+  auto model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
+                                                                    io::BuildBody(scenario), params);
+  const RigidBodySpace space = ToRigidBodySpace(problem.state_space);
+  const RigidBodyStateMap map(space, space == RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0);
+  const Eigen::AlignedBox3d volume = io::PlanningVolume(scenario);
+
+  auto setup = std::make_shared<og::SimpleSetup>(MakeRigidBodyStateSpace(space, volume));
+  const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
+  for (const auto& [key, value] : problem.ompl_context) {
+    if (!si->params().hasParam(key))
+      throw std::invalid_argument(scenario.source + ": [problem] " + key + " = " + value +
+                                  ": not a parameter of OMPL's SpaceInformation");
+    if (!si->params().setParam(key, value))
+      throw std::invalid_argument(scenario.source + ": [problem] " + key + " = " + value + ": OMPL rejected the value");
+  }
+  setup->setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, model, map));
+  si->setMotionValidator(std::make_shared<DeformationMotionValidator>(si, model, map));
+
+  ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
+  map.FromPose(problem.start.ToIsometry(), start.get());
+  map.FromPose(problem.goal.ToIsometry(), goal.get());
+  if (!si->satisfiesBounds(start.get()) || !si->satisfiesBounds(goal.get()))
+    throw std::invalid_argument(scenario.source + ": start or goal lies outside the planning volume");
+  if (!model->IsFeasible(problem.start.ToIsometry()))
+    throw std::invalid_argument(scenario.source + ": start is infeasible: " +
+                                DescribeInfeasible(*model, problem.start.ToIsometry()));
+  if (!model->IsFeasible(problem.goal.ToIsometry()))
+    throw std::invalid_argument(scenario.source + ": goal is infeasible: " +
+                                DescribeInfeasible(*model, problem.goal.ToIsometry()));
+  setup->setStartAndGoalStates(start, goal, problem.threshold);
+
+  DeformationProblem result{model, map, setup, ResolveObjective(options.objective, options.planner_name)};
+  setup->setOptimizationObjective(
+      MakeDeformationObjective(result.objective, si, model, map, options.p, options.variant));
+  return result;
+}
+
+PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometric& path) {
+  PathReport report;
+  report.states = path.getStateCount();
+  report.length = path.length();
+  const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
+  const MotionSampler sampler(si.get(), *problem.model, problem.map);
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    std::vector<Eigen::Isometry3d> poses = sampler.Poses(path.getState(i), path.getState(i + 1));
+    report.poses.insert(report.poses.end(), poses.begin() + (i == 0 ? 0 : 1), poses.end());
+  }
+  if (path.getStateCount() == 1) report.poses.push_back(problem.map.ToPose(path.getState(0)));
+  const deform::PathCost swept =
+      deform::EvaluatePathCost(*problem.model, report.poses, deform::PathCostVariant::kSweptOnce);
+  const deform::PathCost per_state =
+      deform::EvaluatePathCost(*problem.model, report.poses, deform::PathCostVariant::kPerState);
+  report.feasible = swept.feasible && per_state.feasible;
+  for (std::size_t i = 0; i < path.getStateCount() && report.feasible; ++i)
+    report.feasible = si->satisfiesBounds(path.getState(i));
+  report.deformation_cost = swept.cost;
+  report.deformation_cost_per_state = per_state.cost;
+  return report;
+}
+
+}  // namespace pliant::ompl_bridge

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Tests of planner_registry.h.
+#include <pliant/ompl_bridge/planner_registry.h>
+
+#include <stdexcept>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/TRRT.h>
+
+#include "ompl_bridge/planning_fixture.h"
+
+namespace pliant::ompl_bridge {
+namespace {
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+std::string MessageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no std::invalid_argument";
+  return "";
+}
+
+class PlannerRegistryTest : public ::testing::Test {
+ protected:
+  PlannerRegistryTest() : p_(testing::MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3)) {}
+  std::unique_ptr<testing::Problem> p_;
+  PlannerRegistry registry_ = PlannerRegistry::Default();
+};
+
+TEST_F(PlannerRegistryTest, DefaultHasTheStockPlannersAndAllocatesThem) {
+  for (const char* name : {"trrt", "bitrrt", "lbtrrt", "rrtstar", "informedrrtstar", "prmstar", "prm", "lazyprmstar",
+                           "rrtconnect", "rrt", "est", "kpiece", "bkpiece", "sbl", "fmt", "bitstar", "prrt",
+                           "cforest"}) {
+    EXPECT_TRUE(registry_.Contains(name)) << name;
+  }
+  const std::vector<std::string> names = registry_.Names();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const std::string& name : names) {
+    const ob::PlannerPtr planner = registry_.Allocate(name, p_->si);
+    ASSERT_NE(planner, nullptr) << name;
+    EXPECT_EQ(planner->getSpaceInformation(), p_->si) << name;
+  }
+  EXPECT_NE(dynamic_cast<og::TRRT*>(registry_.Allocate(" TRRT ", p_->si).get()), nullptr);  // any case, trimmed
+}
+
+TEST_F(PlannerRegistryTest, UnknownPlannerListsKnownNames) {
+  const std::string m = MessageOf([&] { registry_.Allocate("rrtstart", p_->si); });
+  EXPECT_NE(m.find("unknown planner 'rrtstart'"), std::string::npos) << m;
+  EXPECT_NE(m.find("rrtstar"), std::string::npos) << m;
+  EXPECT_NE(m.find("trrt"), std::string::npos) << m;
+}
+
+TEST_F(PlannerRegistryTest, UnknownParameterListsThePlannersParameters) {
+  // MoveIt's stale T-RRT key (research/ompl.md §4.1): OMPL would skip it silently.
+  const std::string m = MessageOf([&] { registry_.Allocate("trrt", p_->si, {{"max_states_failed", "10"}}); });
+  EXPECT_NE(m.find("'trrt' has no parameter 'max_states_failed'"), std::string::npos) << m;
+  EXPECT_NE(m.find("temp_change_factor"), std::string::npos) << m;
+  EXPECT_NE(m.find("frontier_threshold"), std::string::npos) << m;
+}
+
+TEST_F(PlannerRegistryTest, BadValueNamesPlannerKeyAndValue) {
+  // ompl::stod throws std::runtime_error out of setParam for these.
+  for (const char* bad : {"abc", "0.5x", "inf"}) {
+    const std::string m = MessageOf([&] { registry_.Allocate("rrtstar", p_->si, {{"range", bad}}); });
+    EXPECT_NE(m.find("'rrtstar' parameter 'range': invalid value '" + std::string(bad) + "'"), std::string::npos) << m;
+  }
+  const std::string m = MessageOf([&] { registry_.Allocate("rrtstar", p_->si, {{"use_k_nearest", ""}, {"range", "?"}}); });
+  EXPECT_NE(m.find("'range'"), std::string::npos) << m;
+}
+
+TEST_F(PlannerRegistryTest, OverridesAreAppliedAndReadBack) {
+  const ob::PlannerPtr planner = registry_.Allocate(
+      "trrt", p_->si, {{"range", " 0.05 "}, {"goal_bias", "0.2\t"}, {" init_temperature", "1e300"}});
+  auto* trrt = dynamic_cast<og::TRRT*>(planner.get());
+  ASSERT_NE(trrt, nullptr);
+  EXPECT_DOUBLE_EQ(trrt->getRange(), 0.05);
+  EXPECT_DOUBLE_EQ(trrt->getGoalBias(), 0.2);
+  EXPECT_DOUBLE_EQ(trrt->getInitTemperature(), 1e300);
+  std::string value;
+  ASSERT_TRUE(planner->params().getParam("goal_bias", value));
+  EXPECT_EQ(value, "0.2");
+  const ob::PlannerPtr connect = registry_.Allocate("rrtconnect", p_->si, {{"range", "0.125"}});
+  EXPECT_DOUBLE_EQ(dynamic_cast<og::RRTConnect&>(*connect).getRange(), 0.125);
+}
+
+TEST_F(PlannerRegistryTest, RegisterRejectsDuplicatesAndEmptyEntries) {
+  const ob::PlannerAllocator alloc = [](const ob::SpaceInformationPtr& si) {
+    return std::make_shared<og::RRTConnect>(si);
+  };
+  EXPECT_NE(MessageOf([&] { registry_.Register("RRTConnect", alloc); }).find("already registered"),
+            std::string::npos);
+  EXPECT_THROW(registry_.Register("", alloc), std::invalid_argument);
+  EXPECT_THROW(registry_.Register("mine", ob::PlannerAllocator()), std::invalid_argument);
+  registry_.Register("MyConnect", alloc);
+  EXPECT_TRUE(registry_.Contains("myconnect"));
+  EXPECT_NE(dynamic_cast<og::RRTConnect*>(registry_.Allocate("myconnect", p_->si).get()), nullptr);
+  PlannerRegistry empty;
+  EXPECT_TRUE(empty.Names().empty());
+  EXPECT_THROW(empty.Allocate("rrt", p_->si), std::invalid_argument);
+  EXPECT_THROW(registry_.Allocate("rrt", nullptr), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pliant::ompl_bridge
