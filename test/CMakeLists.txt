@@ -21,3 +21,10 @@ if(PLIANT_WITH_OMPL)
   add_subdirectory(ompl_bridge)
   add_subdirectory(cli)
 endif()
+
+if(PLIANT_WITH_OMPL)
+  add_test(NAME consumer_cmake
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_consumer_test.cmake)
+  set_tests_properties(consumer_cmake PROPERTIES LABELS consumer TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

@@ -9,3 +9,4 @@
 #include <pliant/ompl_bridge/motion_sampler.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
+#include <pliant/ompl_bridge/scenario_problem.h>

@@ -1,1 +1,9 @@
-# pliant command-line tool
+# The `pliant` command-line tool (CLI11 and nlohmann-json are header-only Debian packages).
+find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+add_executable(pliant_cli main.cc plan_command.cc info_command.cc cli_support.cc scene_drawing.cc)
+set_target_properties(pliant_cli PROPERTIES OUTPUT_NAME pliant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_link_libraries(pliant_cli PRIVATE pliant::ompl pliant::io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(pliant_cli PRIVATE PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+pliant_set_warnings(pliant_cli)
+install(TARGETS pliant_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,6 +9,7 @@ foreach(name
     planner_registry_test
     stock_planners_test
     route_test
-    threads_test)
+    threads_test
+    scenario_problem_test)
   pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
 endforeach()

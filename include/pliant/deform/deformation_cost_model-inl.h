@@ -5,11 +5,31 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
 namespace pliant::deform {
 namespace internal {
+
+#if defined(__GNUC__)  // GCC and Clang: 4-lane vectors (SSE2 on x86-64, NEON on AArch64)
+#define PLIANT_DEFORM_VECTOR_KERNEL 1
+/// Four floats, one body point per lane, for EvaluateState's SIMD loop.
+typedef float Float4 __attribute__((vector_size(16)));
+/// Four int32 lanes (cell indices, lane masks).
+typedef std::int32_t Int4 __attribute__((vector_size(16)));
+/// Truncating float → int32, per lane (static_cast semantics).
+inline Int4 ToInt32(Float4 v) { return __builtin_convertvector(v, Int4); }
+#else
+#define PLIANT_DEFORM_VECTOR_KERNEL 0
+#endif
+/// Truncating float → int32.
+inline std::int32_t ToInt32(float v) { return static_cast<std::int32_t>(v); }
+/// std::min's rule, (b < a) ? b : a, by value so it also works per lane.
+template <typename F>
+inline F MinOf(F a, F b) {
+  return b < a ? b : a;
+}
 
 /// Body-to-cell-coordinates map of one pose, in floats: u = A·p_B + b is the point in grid
 /// cell units (cell (i,j,k) covers [i, i+1) …). Shared by every per-point loop so all of them
@@ -34,19 +54,25 @@ struct CellTransform {
     nxy = g.dims().x() * g.dims().y();
   }
 
-  /// Cell of body point (x, y, z); returns false if outside. Branch-free: the coordinates are
-  /// clamped (NaN-safe) before the float→int conversion, so `linear` is always a valid index.
-  bool Cell(float x, float y, float z, std::int32_t* linear) const {
-    const float ux = a[0] * x + a[1] * y + a[2] * z + b[0];
-    const float uy = a[3] * x + a[4] * y + a[5] * z + b[1];
-    const float uz = a[6] * x + a[7] * y + a[8] * z + b[2];
-    const bool in = (ux >= 0.0f) & (ux < n[0]) & (uy >= 0.0f) & (uy < n[1]) & (uz >= 0.0f) & (uz < n[2]);
-    const float cx = std::min(ux > 0.0f ? ux : 0.0f, top[0]);
-    const float cy = std::min(uy > 0.0f ? uy : 0.0f, top[1]);
-    const float cz = std::min(uz > 0.0f ? uz : 0.0f, top[2]);
-    *linear = static_cast<std::int32_t>(cx) + nx * static_cast<std::int32_t>(cy) + nxy * static_cast<std::int32_t>(cz);
+  /// The arithmetic of Cell, written once for F = float (returns nonzero if inside) and for
+  /// F = Float4 (I = Int4; returns −1 in the lanes inside, else 0), so the scalar and SIMD
+  /// loops compute bit-identical cells.
+  template <typename F, typename I>
+  auto CellOf(F x, F y, F z, I* linear) const {
+    const F ux = a[0] * x + a[1] * y + a[2] * z + b[0];
+    const F uy = a[3] * x + a[4] * y + a[5] * z + b[1];
+    const F uz = a[6] * x + a[7] * y + a[8] * z + b[2];
+    const auto in = (ux >= 0.0f) & (ux < n[0]) & (uy >= 0.0f) & (uy < n[1]) & (uz >= 0.0f) & (uz < n[2]);
+    const F cx = MinOf(ux > 0.0f ? ux : F{}, F{} + top[0]);
+    const F cy = MinOf(uy > 0.0f ? uy : F{}, F{} + top[1]);
+    const F cz = MinOf(uz > 0.0f ? uz : F{}, F{} + top[2]);
+    *linear = ToInt32(cx) + nx * ToInt32(cy) + nxy * ToInt32(cz);
     return in;
   }
+
+  /// Cell of body point (x, y, z); returns false if outside. Branch-free: the coordinates are
+  /// clamped (NaN-safe) before the float→int conversion, so `linear` is always a valid index.
+  bool Cell(float x, float y, float z, std::int32_t* linear) const { return CellOf(x, y, z, linear) != 0; }
 };
 
 inline grid::SignedDistanceField ValidateAndBuildSdf(const grid::VoxelGrid<DeformationVoxel>* environment,
@@ -95,7 +121,42 @@ inline StateCost DeformationCostModel::EvaluateState(const Eigen::Isometry3d& X_
   const int n = body_->size();
   double sum = 0.0;
   int infeasible = 0, outside_count = 0;
-  for (int i = 0; i < n; ++i) {
+  int i = 0;
+#if PLIANT_DEFORM_VECTOR_KERNEL
+  // Four points per step through the same CellOf and PairCostKernel as the scalar loop below
+  // (which finishes the last n mod 4 points). The costs are added one by one in point order,
+  // so the result is bit-identical to the scalar loop's. Branch-free: ~2× the scalar loop,
+  // whose data-dependent branches mispredict at material boundaries.
+  using internal::Float4;
+  using internal::Int4;
+  Int4 infeasible4 = {}, outside4 = {};
+  for (; i + 4 <= n; i += 4) {
+    Float4 x, y, z, d, s;
+    std::memcpy(&x, px + i, sizeof x);
+    std::memcpy(&y, py + i, sizeof y);
+    std::memcpy(&z, pz + i, sizeof z);
+    std::memcpy(&d, pd + i, sizeof d);
+    std::memcpy(&s, ps + i, sizeof s);
+    Int4 linear;
+    const Int4 in = cells.CellOf(x, y, z, &linear);
+    const Float4 de_in = {env[linear[0]].deformability, env[linear[1]].deformability, env[linear[2]].deformability,
+                          env[linear[3]].deformability};
+    const Float4 se_in = {env[linear[0]].sensitivity, env[linear[1]].sensitivity, env[linear[2]].sensitivity,
+                          env[linear[3]].sensitivity};
+    const Float4 de = in ? de_in : Float4{} + outside.deformability;
+    const Float4 se = in ? se_in : Float4{} + outside.sensitivity;
+    Float4 c;
+    infeasible4 -= internal::PairCostKernel(de, se, d, s, &c);  // −1 per infeasible lane
+    outside4 -= in == 0;
+    sum += c[0];
+    sum += c[1];
+    sum += c[2];
+    sum += c[3];
+  }
+  infeasible = infeasible4[0] + infeasible4[1] + infeasible4[2] + infeasible4[3];
+  outside_count = outside4[0] + outside4[1] + outside4[2] + outside4[3];
+#endif
+  for (; i < n; ++i) {
     std::int32_t linear;
     const bool in = cells.Cell(px[i], py[i], pz[i], &linear);
     const DeformationVoxel& e = env[linear];

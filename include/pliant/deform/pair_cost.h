@@ -20,16 +20,22 @@ namespace pliant::deform {
 namespace internal {
 
 /// Branch-free form of Eq. 3.1 used by every kernel, so there is one definition of the rule.
-/// Writes the cost (0 when infeasible) and returns 1 if the pair is infeasible.
-inline int PairCostKernel(float de, float se, float dr, float sr, float* cost) {
-  const bool rigid = (de == 0.0f) & (dr == 0.0f);
-  const float inv = rigid ? 0.0f : 1.0f / (de + dr);
-  const float te = de > 0.0f ? de * inv * se : 0.0f;
-  const float tr = dr > 0.0f ? dr * inv * sr : 0.0f;
-  const float c = ((se == 0.0f) | (sr == 0.0f)) ? 0.0f : te + tr;
-  const bool infeasible = rigid | (c == std::numeric_limits<float>::infinity());
-  *cost = infeasible ? 0.0f : c;
-  return infeasible ? 1 : 0;
+/// Writes the cost (0 when infeasible). F is float — then it returns 1 if the pair is
+/// infeasible, else 0 — or a GCC/Clang float vector with one pair per lane (the SIMD state
+/// cost): comparisons are lane masks, `?:` selects per lane (both arms are evaluated, the
+/// discarded lane may hold inf/NaN), and it returns −1 in the infeasible lanes, else 0.
+template <typename F>
+inline auto PairCostKernel(F de, F se, F dr, F sr, F* cost) {
+  const auto rigid = (de == 0.0f) & (dr == 0.0f);
+  // Divide rather than multiply by 1/(de + dr): x / x is exactly 1, so a rigid side gives
+  // exactly the other side's S, and a subnormal sum cannot overflow a reciprocal to inf.
+  const F sum = rigid ? F{} + 1.0f : de + dr;
+  const F te = de > 0.0f ? de / sum * se : F{};
+  const F tr = dr > 0.0f ? dr / sum * sr : F{};
+  const F c = ((se == 0.0f) | (sr == 0.0f)) ? F{} : te + tr;
+  const auto infeasible = rigid | (c == std::numeric_limits<float>::infinity());
+  *cost = infeasible ? F{} : c;
+  return infeasible;
 }
 
 }  // namespace internal

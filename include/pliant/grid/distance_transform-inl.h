@@ -60,18 +60,41 @@ inline void DistanceTransformAxis(const GridIndex& dims, int axis, int num_threa
   const int b = axis == 2 ? 1 : 2;                 // second other axis
   const std::int64_t stride_a = a == 0 ? 1 : nx;   // a is x or y
   const std::int64_t stride_b = b == 1 ? nx : nx * ny;
-  const std::int64_t lines = static_cast<std::int64_t>(dims[a]) * dims[b];
+  // Lines along y or z are strided (for z by nx·ny floats, which maps every sample of a line
+  // to the same cache set), so they are processed in blocks of kBlock lines adjacent in x:
+  // one pass gathers a block into a line-contiguous buffer reading whole cache lines, the
+  // 1-D transforms run there, and one pass scatters the results back. Same arithmetic per
+  // line, so the values are identical to line-by-line processing.
+  constexpr std::int64_t kBlock = 16;
+  const std::int64_t width = axis == 0 ? 1 : std::min<std::int64_t>(kBlock, dims[a]);  // lines per block
+  const std::int64_t blocks_a = (dims[a] + width - 1) / width;
+  const std::int64_t blocks = blocks_a * dims[b];
   float* data = values->data();
-  core::ParallelForChunks(0, lines, num_threads, [&](std::int64_t lo, std::int64_t hi) {
-    std::vector<float> in(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
-    std::vector<int> v(static_cast<std::size_t>(n));
-    std::vector<double> z(static_cast<std::size_t>(n) + 1);
-    for (std::int64_t line = lo; line < hi; ++line) {
-      const std::int64_t ia = line % dims[a], ib = line / dims[a];
-      float* base = data + ia * stride_a + ib * stride_b;
-      for (int q = 0; q < n; ++q) in[static_cast<std::size_t>(q)] = base[q * stride];
-      DistanceTransform1d(in.data(), n, out.data(), v.data(), z.data());
-      for (int q = 0; q < n; ++q) base[q * stride] = out[static_cast<std::size_t>(q)];
+  core::ParallelForChunks(0, blocks, num_threads, [&](std::int64_t lo, std::int64_t hi) {
+    const std::size_t len = static_cast<std::size_t>(n);
+    std::vector<float> in(axis == 0 ? 0 : len * static_cast<std::size_t>(width)), out(len);
+    std::vector<int> v(len);
+    std::vector<double> z(len + 1);
+    for (std::int64_t block = lo; block < hi; ++block) {
+      const std::int64_t ia0 = (block % blocks_a) * width, ib = block / blocks_a;
+      const std::int64_t w = std::min(width, dims[a] - ia0);  // lines in this block
+      float* base = data + ia0 * stride_a + ib * stride_b;
+      if (axis == 0) {  // contiguous line: transform in place via `out`
+        DistanceTransform1d(base, n, out.data(), v.data(), z.data());
+        std::copy(out.begin(), out.end(), base);
+        continue;
+      }
+      for (int q = 0; q < n; ++q)
+        for (std::int64_t j = 0; j < w; ++j)
+          in[static_cast<std::size_t>(j) * len + static_cast<std::size_t>(q)] = base[q * stride + j * stride_a];
+      for (std::int64_t j = 0; j < w; ++j) {
+        float* line = in.data() + static_cast<std::size_t>(j) * len;
+        DistanceTransform1d(line, n, out.data(), v.data(), z.data());
+        std::copy(out.begin(), out.end(), line);
+      }
+      for (int q = 0; q < n; ++q)
+        for (std::int64_t j = 0; j < w; ++j)
+          base[q * stride + j * stride_a] = in[static_cast<std::size_t>(j) * len + static_cast<std::size_t>(q)];
     }
   });
 }

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Small helpers shared by the `pliant` subcommands.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace pliant::cli {
+
+/// Where the bundled scenarios are: $PLIANT_DATA_DIR/scenarios, then <exe>/../share/pliant/
+/// scenarios (install tree), then the source tree's data/scenarios. @throws std::runtime_error
+/// listing the places searched if `file` is in none of them.
+std::string FindBundledScenario(const std::string& file, const std::string& argv0);
+
+/// Parses "KEY=VALUE" options into a map. @throws std::invalid_argument naming the option for
+/// a missing '=' or empty key, or a key given twice.
+std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>& items, const std::string& option);
+
+/// Writes a file atomically: `write` fills a temporary file next to `path`, which is then
+/// renamed over it. @throws std::runtime_error naming the path on any I/O failure.
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// Routes OMPL's log to stderr (so stdout stays clean for --json) at the given verbosity.
+void RouteOmplLogToStderr(bool verbose);
+
+/// JSON-safe string escaping is done by nlohmann::json; this formats a double for humans.
+std::string FormatNumber(double value);
+
+}  // namespace pliant::cli

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Pictures of a deformable scene and a path for people (SVG) and 3-D viewers (PLY).
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include <pliant/deform/deformation_cost_model.h>
+
+namespace pliant::cli {
+
+/// Three orthographic projections (top x–y, front x–z, side y–z) of the environment: each
+/// pixel column is shaded by the fraction of material cells along the viewing ray, tinted
+/// rigid (grey) or soft (orange, darker = more sensitive); the path is drawn as a polyline and
+/// the body's swept outline as the convex hulls of its projected points at the path states.
+void WriteSceneSvg(const deform::DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& path,
+                   const std::string& title, std::ostream& out);
+
+/// ASCII PLY: one vertex per material environment cell (coloured as in the SVG), the path
+/// states (green) joined by edges, and the body's material points at a subset of path states.
+void WriteScenePly(const deform::DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& path,
+                   std::ostream& out);
+
+}  // namespace pliant::cli

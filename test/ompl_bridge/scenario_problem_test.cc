@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include <pliant/ompl_bridge/scenario_problem.h>
+
+#include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <pliant/ompl_bridge/deformation_objectives.h>
+#include <support/expect_throws_message.h>
+
+#include "pliant_test/test_data.h"
+
+namespace pliant::ompl_bridge {
+namespace {
+
+namespace og = ompl::geometric;
+
+std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+
+GTEST_TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
+  for (const char* name : {"auto", "weighted", "work", "integral"}) EXPECT_EQ(ToString(ParseObjectiveKind(name)), name);
+  PLIANT_EXPECT_INVALID_ARGUMENT(ParseObjectiveKind("best"), "best");
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "trrt"), ObjectiveKind::kWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "bitrrt"), ObjectiveKind::kWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "rrtstar"), ObjectiveKind::kWeighted);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kIntegral, "trrt"), ObjectiveKind::kIntegral);
+}
+
+GTEST_TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
+  ompl::RNG::setSeed(5);
+  for (const char* file : {"triple_wall.cfg", "multi_cost.cfg", "cube_wall.cfg"}) {
+    SCOPED_TRACE(file);
+    ProblemOptions options;
+    options.objective = ObjectiveKind::kWeighted;
+    options.p = 0.0;
+    const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(Scenario(file)), options);
+    ASSERT_NE(problem.setup, nullptr);
+    EXPECT_NE(dynamic_cast<const WeightedDeformationObjective*>(problem.setup->getOptimizationObjective().get()),
+              nullptr);
+    problem.setup->setPlanner(std::make_shared<og::RRTConnect>(problem.setup->getSpaceInformation()));
+    ASSERT_TRUE(problem.setup->solve(10.0));
+    ASSERT_TRUE(problem.setup->haveExactSolutionPath());
+    const PathReport report = EvaluatePath(problem, problem.setup->getSolutionPath());
+    EXPECT_TRUE(report.feasible);
+    EXPECT_EQ(report.states, problem.setup->getSolutionPath().getStateCount());
+    EXPECT_NEAR(report.length, problem.setup->getSolutionPath().length(), 1e-12);
+    EXPECT_LE(report.deformation_cost, report.deformation_cost_per_state + 1e-9);
+    // Samples are dense: consecutive poses move no point more than one cell.
+    const double r = problem.model->environment().geometry().resolution();
+    for (std::size_t k = 1; k < report.poses.size(); ++k)
+      EXPECT_LE((report.poses[k].translation() - report.poses[k - 1].translation()).norm(), r + 1e-9);
+  }
+}
+
+GTEST_TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCellOnce) {
+  // Straight from start to goal through the soft walls of the triple wall (option 1): the
+  // per-state variant charges the puck every sample it sits in a wall; swept-once charges the
+  // 6-cell-thick walls' cells once each, so it is strictly smaller.
+  const DeformationProblem problem =
+      MakeDeformationProblem(io::LoadScenario(Scenario("triple_wall.cfg")), ProblemOptions{});
+  og::PathGeometric path(problem.setup->getSpaceInformation(), problem.setup->getProblemDefinition()->getStartState(0),
+                         problem.setup->getGoal()->as<ompl::base::GoalState>()->getState());
+  const PathReport report = EvaluatePath(problem, path);
+  EXPECT_TRUE(report.feasible);
+  EXPECT_GT(report.deformation_cost, 0.0);
+  EXPECT_LT(report.deformation_cost, report.deformation_cost_per_state);
+}
+
+GTEST_TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
+  // The triple wall's start, moved into a rigid wall (option 0).
+  const io::Scenario rigid = io::LoadScenario(
+      Scenario("triple_wall.cfg"),
+      {"pliant.material.wall:deformability=0", "pliant.material.wall:sensitivity=1", "problem:start.y=0.12"});
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(rigid, ProblemOptions{}), "start is infeasible");
+  ProblemOptions bad_p;
+  bad_p.p = 1.5;
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(io::LoadScenario(Scenario("cube_wall.cfg")), bad_p), "1.5");
+  // OMPL.app's sampler key is read by io but not supported by the problem builder yet.
+  const io::Scenario sampler = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:sampler=bridge_test"});
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(sampler, ProblemOptions{}), "sampler");
+  // Context keys OMPL knows are applied.
+  const io::Scenario fraction =
+      io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:longest_valid_segment_fraction=0.002"});
+  EXPECT_NEAR(MakeDeformationProblem(fraction, ProblemOptions{})
+                  .setup->getSpaceInformation()
+                  ->getStateSpace()
+                  ->getLongestValidSegmentFraction(),
+              0.002, 1e-12);
+}
+
+}  // namespace
+}  // namespace pliant::ompl_bridge
