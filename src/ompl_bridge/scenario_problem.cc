@@ -28,11 +28,14 @@ RigidBodySpace ToRigidBodySpace(io::StateSpaceKind kind) {
 }
 
 std::string DescribeInfeasible(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X_WB) {
-  const deform::StateCost c = model.EvaluateState(X_WB);
+  int rigid = 0, outside = 0;
+  for (const deform::PointContact& c : model.ComputeContacts(X_WB)) {
+    outside += c.out_of_bounds ? 1 : 0;
+    rigid += (!c.out_of_bounds && !c.cost) ? 1 : 0;
+  }
   std::ostringstream os;
-  os << "body at (" << X_WB.translation().transpose() << "): " << c.num_infeasible_points
-     << " rigid-rigid points, " << c.num_out_of_bounds_points << " points outside the grid (policy "
-     << deform::ToString(model.params().out_of_bounds) << ")";
+  os << "body at (" << X_WB.translation().transpose() << "): " << rigid << " rigid-rigid points, " << outside
+     << " points outside the grid (policy " << deform::ToString(model.params().out_of_bounds) << ")";
   return os.str();
 }
 

@@ -24,7 +24,21 @@ struct Fixture {
   deform::DeformationCostModel model{environment, body};
   std::vector<Eigen::Isometry3d> walk = RandomWalkPoses();
   std::vector<Eigen::Isometry3d> uniform = UniformPoses();
-  const std::vector<Eigen::Isometry3d>& poses(const std::string& set) const { return set == "walk" ? walk : uniform; }
+  // The feasible poses of each set: EvaluateState stops early on infeasible states, so these
+  // sets measure the full per-point loop against the bare loop.
+  std::vector<Eigen::Isometry3d> walk_feasible = Feasible(walk);
+  std::vector<Eigen::Isometry3d> uniform_feasible = Feasible(uniform);
+  const std::vector<Eigen::Isometry3d>& poses(const std::string& set) const {
+    if (set == "walk") return walk;
+    if (set == "uniform") return uniform;
+    return set == "walk_feasible" ? walk_feasible : uniform_feasible;
+  }
+  std::vector<Eigen::Isometry3d> Feasible(const std::vector<Eigen::Isometry3d>& all) const {
+    std::vector<Eigen::Isometry3d> out;
+    for (const auto& X : all)
+      if (model.IsFeasible(X)) out.push_back(X);
+    return out;
+  }
 };
 
 const Fixture& GetFixture() {
@@ -133,11 +147,17 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
          const deform::StateCost c = f.model.EvaluateState(X);
          return c.cost + c.num_infeasible_points + c.num_out_of_bounds_points;
        }},
+      {"OursSse2",
+       [&f](const Eigen::Isometry3d& X) {
+         const deform::StateCost c = deform::internal::EvaluateStateKernel(f.model, X, /*allow_avx2=*/false);
+         return c.cost + c.num_infeasible_points + c.num_out_of_bounds_points;
+       }},
       {"BareBranchless", [&f](const Eigen::Isometry3d& X) { return BareGatherBranchless(X, *f.body, *f.environment); }},
       {"BareBranchy", [&f](const Eigen::Isometry3d& X) { return BareGatherBranchy(X, *f.body, *f.environment); }},
   };
-  RunPaired(state, f.poses(set), contenders, {{0, 1}, {0, 2}}, 256);
+  RunPaired(state, f.poses(set), contenders, {{0, 2}, {0, 3}, {1, 2}, {1, 3}}, 256);
   state.counters["Ours_ns_per_point"] = state.counters["Ours_ns"].value / f.body->size();
+  state.counters["OursSse2_ns_per_point"] = state.counters["OursSse2_ns"].value / f.body->size();
 }
 
 }  // namespace
@@ -146,9 +166,9 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
 int main(int argc, char** argv) {
   using namespace pliant::bench;
   std::vector<RatioSpec> ratios;
-  for (const std::string set : {"walk", "uniform"})
+  for (const std::string set : {"walk", "uniform", "walk_feasible", "uniform_feasible"})
     benchmark::RegisterBenchmark(("Paired/" + set).c_str(), BM_Paired, set)->Unit(benchmark::kMillisecond)->MinTime(1.0);
-  for (const std::string set : {"walk", "uniform"}) {
+  for (const std::string set : {"walk", "uniform", "walk_feasible", "uniform_feasible"}) {
     benchmark::RegisterBenchmark(("Ours/" + set).c_str(), BM_Ours, set)->Unit(benchmark::kNanosecond);
     benchmark::RegisterBenchmark(("BareBranchy/" + set).c_str(), BM_Bare<BareGatherBranchy>, set)
         ->Unit(benchmark::kNanosecond);

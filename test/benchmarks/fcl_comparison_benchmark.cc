@@ -119,7 +119,13 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
       {"FclBoxBvh", [&f](const Eigen::Isometry3d& X) { return Collide(f.body_box.get(), f.env_mesh.get(), X); }},
       {"FclMeshOcTree", [&f](const Eigen::Isometry3d& X) { return Collide(f.body_mesh.get(), f.env_octree.get(), X); }},
       {"FclMeshBvh", [&f](const Eigen::Isometry3d& X) { return Collide(f.body_mesh.get(), f.env_mesh.get(), X); }},
+      {"OursSse2",  // the 4-lane kernel every x86-64 CPU runs (no AVX2)
+       [&f](const Eigen::Isometry3d& X) {
+         const deform::StateCost c = deform::internal::EvaluateStateKernel(f.model, X, /*allow_avx2=*/false);
+         return c.cost + c.num_infeasible_points;
+       }},
   };
+  const std::size_t num_fcl = 4;  // contenders 1..4 are FCL
   // Sanity, once per pose set (not timed): both sides see the same geometry. Fraction of
   // poses in collision per FCL variant, and how often it agrees with "a body point is in a
   // material cell" (they differ only within half a cell of the surface: the box reaches
@@ -127,7 +133,7 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
   const std::vector<Eigen::Isometry3d>& poses = f.poses(set);
   static std::map<std::string, std::vector<std::pair<double, double>>> sanity;
   if (sanity.count(set) == 0) {
-    for (std::size_t c = 1; c < contenders.size(); ++c) {
+    for (std::size_t c = 1; c <= num_fcl; ++c) {
       int hits = 0, agree = 0;
       for (const Eigen::Isometry3d& X : poses) {
         const double hit = contenders[c].query(X);
@@ -138,11 +144,11 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
       sanity[set].emplace_back(hits / m, agree / m);
     }
   }
-  for (std::size_t c = 1; c < contenders.size(); ++c) {
+  for (std::size_t c = 1; c <= num_fcl; ++c) {
     state.counters[contenders[c].name + "_hit"] = sanity[set][c - 1].first;
     state.counters[contenders[c].name + "_agree"] = sanity[set][c - 1].second;
   }
-  RunPaired(state, poses, contenders, {{0, 1}, {0, 2}, {0, 3}, {0, 4}}, 256);
+  RunPaired(state, poses, contenders, {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {5, 1}, {5, 2}, {5, 3}, {5, 4}}, 256);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 namespace pliant::deform {
 namespace internal {
@@ -18,17 +19,18 @@ namespace internal {
 typedef float Float4 __attribute__((vector_size(16)));
 /// Four int32 lanes (cell indices, lane masks).
 typedef std::int32_t Int4 __attribute__((vector_size(16)));
-/// Truncating float → int32, per lane (static_cast semantics).
-inline Int4 ToInt32(Float4 v) { return __builtin_convertvector(v, Int4); }
 #else
 #define PLIANT_DEFORM_VECTOR_KERNEL 0
 #endif
-/// Truncating float → int32.
-inline std::int32_t ToInt32(float v) { return static_cast<std::int32_t>(v); }
-/// std::min's rule, (b < a) ? b : a, by value so it also works per lane.
-template <typename F>
-inline F MinOf(F a, F b) {
-  return b < a ? b : a;
+/// Truncating float → int32 (static_cast semantics), per lane for vector types; by pointer so
+/// no function returns an AVX vector by value.
+template <typename I, typename F>
+__attribute__((always_inline)) inline void ConvertToInt(const F& v, I* out) {
+  if constexpr (std::is_same_v<F, float>) {
+    *out = static_cast<I>(v);
+  } else {
+    *out = __builtin_convertvector(v, I);
+  }
 }
 
 /// Body-to-cell-coordinates map of one pose, in floats: u = A·p_B + b is the point in grid
@@ -54,26 +56,41 @@ struct CellTransform {
     nxy = g.dims().x() * g.dims().y();
   }
 
-  /// The arithmetic of Cell, written once for F = float (returns nonzero if inside) and for
-  /// F = Float4 (I = Int4; returns −1 in the lanes inside, else 0), so the scalar and SIMD
-  /// loops compute bit-identical cells.
+  /// The arithmetic of Cell, written once for F = float (I = int32; *inside is 1 or 0) and for
+  /// GCC/Clang vectors (I the int vector; *inside is −1 in the lanes inside, else 0), so the
+  /// scalar and SIMD loops compute bit-identical cells. Clamped with std::min's rule
+  /// (NaN-safe) before the float→int conversion, so `linear` is always a valid index.
   template <typename F, typename I>
-  auto CellOf(F x, F y, F z, I* linear) const {
+  __attribute__((always_inline)) void CellOf(const F& x, const F& y, const F& z, I* linear, I* inside) const {
     const F ux = a[0] * x + a[1] * y + a[2] * z + b[0];
     const F uy = a[3] * x + a[4] * y + a[5] * z + b[1];
     const F uz = a[6] * x + a[7] * y + a[8] * z + b[2];
-    const auto in = (ux >= 0.0f) & (ux < n[0]) & (uy >= 0.0f) & (uy < n[1]) & (uz >= 0.0f) & (uz < n[2]);
-    const F cx = MinOf(ux > 0.0f ? ux : F{}, F{} + top[0]);
-    const F cy = MinOf(uy > 0.0f ? uy : F{}, F{} + top[1]);
-    const F cz = MinOf(uz > 0.0f ? uz : F{}, F{} + top[2]);
-    *linear = ToInt32(cx) + nx * ToInt32(cy) + nxy * ToInt32(cz);
-    return in;
+    *inside = (ux >= 0.0f) & (ux < n[0]) & (uy >= 0.0f) & (uy < n[1]) & (uz >= 0.0f) & (uz < n[2]);
+    const F px = ux > 0.0f ? ux : F{}, py = uy > 0.0f ? uy : F{}, pz = uz > 0.0f ? uz : F{};
+    const F tx = F{} + top[0], ty = F{} + top[1], tz = F{} + top[2];
+    const F cx = tx < px ? tx : px, cy = ty < py ? ty : py, cz = tz < pz ? tz : pz;
+    I ix, iy, iz;
+    ConvertToInt(cx, &ix);
+    ConvertToInt(cy, &iy);
+    ConvertToInt(cz, &iz);
+    *linear = ix + nx * iy + nxy * iz;
   }
 
-  /// Cell of body point (x, y, z); returns false if outside. Branch-free: the coordinates are
-  /// clamped (NaN-safe) before the float→int conversion, so `linear` is always a valid index.
-  bool Cell(float x, float y, float z, std::int32_t* linear) const { return CellOf(x, y, z, linear) != 0; }
+  /// Cell of body point (x, y, z); returns false if outside.
+  bool Cell(float x, float y, float z, std::int32_t* linear) const {
+    std::int32_t inside;
+    CellOf(x, y, z, linear, &inside);
+    return inside != 0;
+  }
 };
+
+}  // namespace internal
+}  // namespace pliant::deform
+
+#include <pliant/deform/internal/state_cost_kernel.h>
+
+namespace pliant::deform {
+namespace internal {
 
 inline grid::SignedDistanceField ValidateAndBuildSdf(const grid::VoxelGrid<DeformationVoxel>* environment,
                                                      const PointBody* body, const DeformationCostModelParams& params) {
@@ -104,74 +121,50 @@ inline DeformationCostModel::DeformationCostModel(std::shared_ptr<const grid::Vo
       params_(params),
       sdf_(internal::ValidateAndBuildSdf(environment_.get(), body_.get(), params)) {}
 
-inline StateCost DeformationCostModel::EvaluateState(const Eigen::Isometry3d& X_WB) const {
+namespace internal {
+
+/// EvaluateState's body; `allow_avx2 = false` forces the 4-lane kernel (benchmarks compare
+/// both paths against the same baseline).
+inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Eigen::Isometry3d& X_WB,
+                                     bool allow_avx2) {
   StateCost result;
   if (!X_WB.matrix().allFinite()) {
     result.feasible = false;
     return result;
   }
-  const internal::CellTransform cells(environment_->geometry(), X_WB);
-  const DeformationVoxel outside = out_of_bounds_voxel();
-  const DeformationVoxel* env = environment_->data();
-  const float* px = body_->x();
-  const float* py = body_->y();
-  const float* pz = body_->z();
-  const float* pd = body_->deformability();
-  const float* ps = body_->sensitivity();
-  const int n = body_->size();
-  double sum = 0.0;
-  int infeasible = 0, outside_count = 0;
-  int i = 0;
-#if PLIANT_DEFORM_VECTOR_KERNEL
-  // Four points per step through the same CellOf and PairCostKernel as the scalar loop below
-  // (which finishes the last n mod 4 points). The costs are added one by one in point order,
-  // so the result is bit-identical to the scalar loop's. Branch-free: ~2× the scalar loop,
-  // whose data-dependent branches mispredict at material boundaries.
-  using internal::Float4;
-  using internal::Int4;
-  Int4 infeasible4 = {}, outside4 = {};
-  for (; i + 4 <= n; i += 4) {
-    Float4 x, y, z, d, s;
-    std::memcpy(&x, px + i, sizeof x);
-    std::memcpy(&y, py + i, sizeof y);
-    std::memcpy(&z, pz + i, sizeof z);
-    std::memcpy(&d, pd + i, sizeof d);
-    std::memcpy(&s, ps + i, sizeof s);
-    Int4 linear;
-    const Int4 in = cells.CellOf(x, y, z, &linear);
-    const Float4 de_in = {env[linear[0]].deformability, env[linear[1]].deformability, env[linear[2]].deformability,
-                          env[linear[3]].deformability};
-    const Float4 se_in = {env[linear[0]].sensitivity, env[linear[1]].sensitivity, env[linear[2]].sensitivity,
-                          env[linear[3]].sensitivity};
-    const Float4 de = in ? de_in : Float4{} + outside.deformability;
-    const Float4 se = in ? se_in : Float4{} + outside.sensitivity;
-    Float4 c;
-    infeasible4 -= internal::PairCostKernel(de, se, d, s, &c);  // −1 per infeasible lane
-    outside4 -= in == 0;
-    sum += c[0];
-    sum += c[1];
-    sum += c[2];
-    sum += c[3];
-  }
-  infeasible = infeasible4[0] + infeasible4[1] + infeasible4[2] + infeasible4[3];
-  outside_count = outside4[0] + outside4[1] + outside4[2] + outside4[3];
+  const PointBody& body = model.body();
+  const StateKernelInput in{CellTransform(model.environment().geometry(), X_WB),
+                            model.environment().data(),
+                            body.x(),
+                            body.y(),
+                            body.z(),
+                            body.deformability(),
+                            body.sensitivity(),
+                            body.size(),
+                            model.out_of_bounds_voxel(),
+                            model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible};
+  StateKernelSums sums;
+#if PLIANT_DEFORM_AVX2_KERNEL
+  if (allow_avx2 && CpuHasAvx2())
+    StateKernelAvx2(in, &sums);
+  else
 #endif
-  for (; i < n; ++i) {
-    std::int32_t linear;
-    const bool in = cells.Cell(px[i], py[i], pz[i], &linear);
-    const DeformationVoxel& e = env[linear];
-    const float de = in ? e.deformability : outside.deformability;
-    const float se = in ? e.sensitivity : outside.sensitivity;
-    float c;
-    infeasible += internal::PairCostKernel(de, se, pd[i], ps[i], &c);
-    sum += c;
-    outside_count += in ? 0 : 1;
-  }
-  result.num_infeasible_points = infeasible;
-  result.num_out_of_bounds_points = outside_count;
-  result.feasible = infeasible == 0 && !(params_.out_of_bounds == OutOfBoundsPolicy::kInfeasible && outside_count > 0);
-  result.cost = result.feasible ? sum : 0.0;
+#if PLIANT_DEFORM_VECTOR_KERNEL
+    VectorStateKernel<Float4, Int4>(in, ScalarGather{}, &sums);
+#endif
+  (void)allow_avx2;
+  ScalarStateKernel(in, &sums);  // the last n mod lanes points (all of them without SIMD)
+  result.num_infeasible_points = sums.infeasible;
+  result.num_out_of_bounds_points = sums.outside;
+  result.feasible = sums.infeasible == 0 && !(in.outside_is_fatal && sums.outside > 0);
+  result.cost = result.feasible ? sums.sum : 0.0;
   return result;
+}
+
+}  // namespace internal
+
+inline StateCost DeformationCostModel::EvaluateState(const Eigen::Isometry3d& X_WB) const {
+  return internal::EvaluateStateKernel(*this, X_WB, /*allow_avx2=*/true);
 }
 
 template <typename Visit>
@@ -243,3 +236,4 @@ inline double DeformationCostModel::Clearance(const Eigen::Isometry3d& X_WB) con
 }
 
 }  // namespace pliant::deform
+

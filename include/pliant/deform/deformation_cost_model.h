@@ -34,15 +34,20 @@ struct DeformationCostModelParams {
 };
 
 /// Result of evaluating one state.
+///
+/// EvaluateState stops as soon as the state is known to be infeasible (the cost no longer
+/// matters), so for an infeasible state the two counts cover only the points examined up to
+/// that block: num_infeasible_points >= 1 there, exact counts come from ComputeContacts().
+/// For a feasible state both counts are exact.
 struct StateCost {
   /// False if any point pair is rigid–rigid, any cost is infinite, the pose is not finite, or
   /// (with OutOfBoundsPolicy::kInfeasible) any point is outside the grid.
   bool feasible = true;
   /// Σ of pair costs (Eq. 3.1) over the points; 0 when infeasible.
   double cost = 0.0;
-  /// Points whose pair is infeasible.
+  /// Points whose pair is infeasible (a lower bound when infeasible, see above).
   int num_infeasible_points = 0;
-  /// Points outside the environment grid.
+  /// Points outside the environment grid (a lower bound when infeasible).
   int num_out_of_bounds_points = 0;
 };
 

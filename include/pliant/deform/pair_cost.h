@@ -20,12 +20,14 @@ namespace pliant::deform {
 namespace internal {
 
 /// Branch-free form of Eq. 3.1 used by every kernel, so there is one definition of the rule.
-/// Writes the cost (0 when infeasible). F is float — then it returns 1 if the pair is
-/// infeasible, else 0 — or a GCC/Clang float vector with one pair per lane (the SIMD state
-/// cost): comparisons are lane masks, `?:` selects per lane (both arms are evaluated, the
-/// discarded lane may hold inf/NaN), and it returns −1 in the infeasible lanes, else 0.
-template <typename F>
-inline auto PairCostKernel(F de, F se, F dr, F sr, F* cost) {
+/// Writes the cost (0 when infeasible) and the infeasibility. F is float — then *infeasible
+/// is 1 or 0 — or a GCC/Clang float vector with one pair per lane (the SIMD state cost):
+/// comparisons are lane masks, `?:` selects per lane (both arms are evaluated, the discarded
+/// lane may hold inf/NaN), and *infeasible is −1 in the infeasible lanes, else 0. Vectors
+/// pass by reference and results by pointer, so no function passes an AVX vector by value.
+template <typename F, typename M>
+__attribute__((always_inline)) inline void PairCostKernel(const F& de, const F& se, const F& dr, const F& sr, F* cost,
+                                                          M* infeasible) {
   const auto rigid = (de == 0.0f) & (dr == 0.0f);
   // Divide rather than multiply by 1/(de + dr): x / x is exactly 1, so a rigid side gives
   // exactly the other side's S, and a subnormal sum cannot overflow a reciprocal to inf.
@@ -33,21 +35,23 @@ inline auto PairCostKernel(F de, F se, F dr, F sr, F* cost) {
   const F te = de > 0.0f ? de / sum * se : F{};
   const F tr = dr > 0.0f ? dr / sum * sr : F{};
   const F c = ((se == 0.0f) | (sr == 0.0f)) ? F{} : te + tr;
-  const auto infeasible = rigid | (c == std::numeric_limits<float>::infinity());
-  *cost = infeasible ? F{} : c;
-  return infeasible;
+  const auto bad = rigid | (c == std::numeric_limits<float>::infinity());
+  *cost = bad ? F{} : c;
+  *infeasible = bad;
 }
 
 }  // namespace internal
+
 
 /// Eq. 3.1 for one pair. @returns the cost, or nullopt if the pair is infeasible.
 /// @pre both voxels pass ValidateDeformationVoxel (checked only in debug builds).
 inline std::optional<double> PairCost(const DeformationVoxel& environment, const DeformationVoxel& body) {
   PLIANT_ASSERT(environment.deformability >= 0.0f && body.deformability >= 0.0f);
   float cost;
-  if (internal::PairCostKernel(environment.deformability, environment.sensitivity, body.deformability,
-                               body.sensitivity, &cost))
-    return std::nullopt;
+  int infeasible;
+  internal::PairCostKernel(environment.deformability, environment.sensitivity, body.deformability, body.sensitivity,
+                           &cost, &infeasible);
+  if (infeasible) return std::nullopt;
   return static_cast<double>(cost);
 }
 
