@@ -1,1 +1,10 @@
-# examples
+# One capability per program; run them from the build tree (build/examples/...).
+add_executable(deformation_cost deformation_cost.cc)
+target_link_libraries(deformation_cost PRIVATE pliant::pliant)
+add_executable(plan_with_stock_trrt plan_with_stock_trrt.cc)
+target_link_libraries(plan_with_stock_trrt PRIVATE pliant::ompl)
+target_compile_definitions(plan_with_stock_trrt PRIVATE PLIANT_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+foreach(example deformation_cost plan_with_stock_trrt)
+  set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/examples)
+  pliant_set_warnings(${example})
+endforeach()

@@ -123,21 +123,28 @@ SignedDistanceField BuildSignedDistanceField(const VoxelGrid<T>& grid, IsOccupie
                                              const SdfParams& params = {}) {
   const GridGeometry& g = grid.geometry();
   VoxelGrid<float> result(g, 0.0f, params.max_bytes);
-  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(g.num_cells()));
-  std::vector<std::uint8_t> free(occupied.size());
-  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
-    occupied[static_cast<std::size_t>(i)] = is_occupied(grid[i]) ? 1 : 0;
-    free[static_cast<std::size_t>(i)] = occupied[static_cast<std::size_t>(i)] ? 0 : 1;
-  }
+  const std::int64_t n = g.num_cells();
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(n)), free(occupied.size());
+  // The per-cell loops are split over the same threads as the EDT passes (each thread first
+  // touches its own pages, which on a VM costs as much as the arithmetic).
+  core::ParallelForChunks(0, n, params.num_threads, [&](std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const bool o = is_occupied(grid[i]);
+      occupied[static_cast<std::size_t>(i)] = o ? 1 : 0;
+      free[static_cast<std::size_t>(i)] = o ? 0 : 1;
+    }
+  });
   const std::vector<float> to_occupied = SquaredDistanceToSeeds(g.dims(), occupied, params.num_threads);
   const std::vector<float> to_free = SquaredDistanceToSeeds(g.dims(), free, params.num_threads);
   const double cap = g.extent().norm() + g.resolution();
-  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double d = occupied[k] ? -std::sqrt(static_cast<double>(to_free[k])) * g.resolution()
-                                 : std::sqrt(static_cast<double>(to_occupied[k])) * g.resolution();
-    result[i] = static_cast<float>(std::clamp(d, -cap, cap));
-  }
+  core::ParallelForChunks(0, n, params.num_threads, [&](std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const double d = occupied[k] ? -std::sqrt(static_cast<double>(to_free[k])) * g.resolution()
+                                   : std::sqrt(static_cast<double>(to_occupied[k])) * g.resolution();
+      result[i] = static_cast<float>(std::clamp(d, -cap, cap));
+    }
+  });
   return SignedDistanceField(std::move(result));
 }
 
