@@ -152,12 +152,18 @@ deform::MaterialShape ReadShape(const IniSection& s, const std::string& prefix, 
 
 // ------------------------------------------------------------------------------------ grid
 
+// A cell edge or point spacing: finite, > 0 and at least 1 nm (the grid's own limit).
+double ReadResolution(const IniEntry& resolution) {
+  const double r = resolution.AsDouble();
+  if (r <= 0.0) resolution.Fail("resolution must be > 0");
+  if (r < 1e-9) resolution.Fail("resolution must be >= 1e-9 m");
+  return r;
+}
+
 ScenarioGrid ReadGrid(const IniSection& s) {
   ScenarioGrid g;
   const IniEntry& resolution = s.Get("resolution");
-  g.resolution = resolution.AsDouble();
-  if (g.resolution <= 0.0) resolution.Fail("resolution must be > 0");
-  if (g.resolution < 1e-9) resolution.Fail("resolution must be >= 1e-9 m");
+  g.resolution = ReadResolution(resolution);
   if (const IniEntry* mb = s.Find("max_memory_mb")) {
     const int v = mb->AsInt();
     if (v <= 0) mb->Fail("max_memory_mb must be > 0");
@@ -213,9 +219,7 @@ ScenarioGrid ReadGrid(const IniSection& s) {
 
 ScenarioBody ReadBodySection(const IniSection& s) {
   ScenarioBody b;
-  const IniEntry& resolution = s.Get("resolution");
-  b.resolution = resolution.AsDouble();
-  if (b.resolution <= 0.0) resolution.Fail("resolution must be > 0");
+  b.resolution = ReadResolution(s.Get("resolution"));
   if (const IniEntry* e = s.Find("include_empty")) b.sampling.include_empty = e->AsBool();
   const IniEntry* lo = s.Find("lattice_min");
   const IniEntry* hi = s.Find("lattice_max");
