@@ -20,6 +20,7 @@ if(PLIANT_WITH_OMPL)
   add_subdirectory(io)
   add_subdirectory(ompl_bridge)
   add_subdirectory(cli)
+  add_subdirectory(conformance)
 endif()
 
 if(PLIANT_WITH_OMPL)

@@ -150,7 +150,13 @@ ob::PlannerPtr PlannerRegistry::Allocate(const std::string& name, const ob::Spac
   ob::ParamSet& set = planner->params();
   for (const auto& [raw_key, raw_value] : params) {
     const std::string param = Trim(raw_key);
-    const std::string value = Trim(raw_value);
+    std::string value = Trim(raw_value);
+    // OMPL prints an infinite double parameter (e.g. T-RRT's cost_threshold) as "inf" but its
+    // parser rejects "inf"; read it as the largest decade a double holds, so what a planner
+    // reports can be given back.
+    const std::string lower = Lowercase(value);
+    if (lower == "inf" || lower == "+inf" || lower == "infinity") value = "1e308";
+    if (lower == "-inf" || lower == "-infinity") value = "-1e308";
     if (!set.hasParam(param)) {
       std::vector<std::string> known;
       set.getParamNames(known);
