@@ -13,3 +13,6 @@ pliant_set_warnings(pliant_ompl)
 
 # Scenario → OMPL problem (uses pliant::io).
 target_sources(pliant_ompl PRIVATE scenario_problem.cc)
+
+# Pareto-weighted lattice A* planner.
+target_sources(pliant_ompl PRIVATE deformation_astar_planner.cc)

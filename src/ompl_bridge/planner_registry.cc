@@ -47,6 +47,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <pliant/core/error.h>
+#include <pliant/ompl_bridge/deformation_astar_planner.h>
 
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
@@ -122,6 +123,7 @@ PlannerRegistry PlannerRegistry::Default() {
   r.Register("prrt", Make<og::pRRT>());
   r.Register("psbl", Make<og::pSBL>());
   r.Register("cforest", Make<og::CForest>());
+  r.Register("deformationastar", &DeformationAStarPlanner::Allocate);
   return r;
 }
 

@@ -10,6 +10,7 @@ foreach(name
     stock_planners_test
     route_test
     threads_test
-    scenario_problem_test)
+    scenario_problem_test
+    deformation_astar_planner_test)
   pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
 endforeach()

@@ -67,12 +67,23 @@ TEST_F(PlannerRegistryTest, UnknownParameterListsThePlannersParameters) {
 
 TEST_F(PlannerRegistryTest, BadValueNamesPlannerKeyAndValue) {
   // ompl::stod throws std::runtime_error out of setParam for these.
-  for (const char* bad : {"abc", "0.5x", "inf"}) {
+  for (const char* bad : {"abc", "0.5x", "1e"}) {
     const std::string m = MessageOf([&] { registry_.Allocate("rrtstar", p_->si, {{"range", bad}}); });
     EXPECT_NE(m.find("'rrtstar' parameter 'range': invalid value '" + std::string(bad) + "'"), std::string::npos) << m;
   }
   const std::string m = MessageOf([&] { registry_.Allocate("rrtstar", p_->si, {{"use_k_nearest", ""}, {"range", "?"}}); });
   EXPECT_NE(m.find("'range'"), std::string::npos) << m;
+}
+
+TEST_F(PlannerRegistryTest, InfinityAsOmplPrintsItIsAccepted) {
+  // T-RRT reports cost_threshold as "inf", which OMPL's own parser rejects; the registry reads it
+  // (and -inf) as ±1e308 so reported values can be given back.
+  std::string reported;
+  ASSERT_TRUE(registry_.Allocate("trrt", p_->si)->params().getParam("cost_threshold", reported));
+  EXPECT_EQ(reported, "inf");
+  const ob::PlannerPtr trrt = registry_.Allocate("trrt", p_->si, {{"cost_threshold", " INF "}});
+  EXPECT_DOUBLE_EQ(dynamic_cast<og::TRRT&>(*trrt).getCostThreshold(), 1e308);
+  EXPECT_NO_THROW(registry_.Allocate("trrt", p_->si, {{"cost_threshold", "-inf"}}));
 }
 
 TEST_F(PlannerRegistryTest, OverridesAreAppliedAndReadBack) {
