@@ -21,19 +21,8 @@ namespace {
 using grid::GridGeometry;
 using test::MatrixNear;
 
-DeformationCostModel MakeModel(const test::TestScene& scene, OutOfBoundsPolicy policy, double infeasible_weight = 1.0) {
-  DeformationCostModelParams params;
-  params.out_of_bounds = policy;
-  params.infeasible_point_weight = infeasible_weight;
-  return DeformationCostModel(scene.environment, scene.body, params);
-}
-
-Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
+using test::At;
+using test::MakeModel;
 
 // X(δ) for component k of the world twist: translation along world axis k (k < 3), or
 // rotation exp([δ e_{k−3}]×) · R_WB about the body origin.

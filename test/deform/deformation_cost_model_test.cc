@@ -32,19 +32,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr OutOfBoundsPolicy kPolicies[] = {OutOfBoundsPolicy::kFree, OutOfBoundsPolicy::kRigid,
                                            OutOfBoundsPolicy::kInfeasible};
 
-DeformationCostModel MakeModel(const test::TestScene& scene, OutOfBoundsPolicy policy, double infeasible_weight = 1.0) {
-  DeformationCostModelParams params;
-  params.out_of_bounds = policy;
-  params.infeasible_point_weight = infeasible_weight;
-  return DeformationCostModel(scene.environment, scene.body, params);
-}
-
-Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = R;
-  X.translation() = p;
-  return X;
-}
+using test::At;
+using test::MakeModel;
 
 // ---------------------------------------------------------------------------------------------
 // Reference: the state cost written out with Eigen double math and PairCost, point by point.

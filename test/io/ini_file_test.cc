@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
+#include "support/config_error_message.h"
+
 #include <pliant_test/test_data.h>
 
 namespace pliant::io {
@@ -17,13 +21,7 @@ namespace {
 // The message of the ConfigError thrown by f (fails the test if none is thrown).
 template <typename F>
 std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return "";
+  return test::ConfigErrorOf(std::forward<F>(f));
 }
 
 std::string Fixture(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/" + name; }

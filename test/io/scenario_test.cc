@@ -10,6 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
+#include "support/config_error_message.h"
+
 #include <pliant_test/test_data.h>
 
 namespace pliant::io {
@@ -17,15 +21,10 @@ namespace {
 
 using deform::DeformationVoxel;
 
+// The message of the ConfigError thrown by f (fails the test if none is thrown).
 template <typename F>
 std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a ConfigError";
-  return "";
+  return test::ConfigErrorOf(std::forward<F>(f));
 }
 
 // A small valid R^3 scenario; line numbers are referred to by the tests.

@@ -25,6 +25,23 @@ struct TestScene {
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
 };
 
+/// The scene's cost model with the given out-of-bounds policy and gradient weight.
+inline deform::DeformationCostModel MakeModel(const TestScene& scene, deform::OutOfBoundsPolicy policy,
+                                              double infeasible_weight = 1.0) {
+  deform::DeformationCostModelParams params;
+  params.out_of_bounds = policy;
+  params.infeasible_point_weight = infeasible_weight;
+  return deform::DeformationCostModel(scene.environment, scene.body, params);
+}
+
+/// X_WB with translation p and rotation R.
+inline Eigen::Isometry3d At(const Eigen::Vector3d& p, const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity()) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = R;
+  X.translation() = p;
+  return X;
+}
+
 /// An axis-aligned box from cell `lo` (inclusive) to `hi` (exclusive) of a grid at the origin.
 inline deform::MaterialShape CellBox(const std::string& name, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
                                      double resolution, const deform::DeformationVoxel& material) {
