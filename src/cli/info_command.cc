@@ -56,7 +56,7 @@ int RunInfo(const InfoOptions& options, const std::string& /*argv0*/) {
   nlohmann::json info;
   info["scenario"] = scenario.problem.name;
   info["file"] = options.scenario;
-  info["state_space"] = io::ToString(scenario.problem.state_space);
+  info["state_space"] = model::ToString(scenario.problem.state_space);
   info["grid"] = {{"dims", {g.dims().x(), g.dims().y(), g.dims().z()}},
                   {"resolution", g.resolution()},
                   {"cells", g.num_cells()},
@@ -76,7 +76,7 @@ int RunInfo(const InfoOptions& options, const std::string& /*argv0*/) {
     return 0;
   }
   std::cout << "scenario     " << scenario.problem.name << " (" << options.scenario << "), state space "
-            << io::ToString(scenario.problem.state_space) << "\n"
+            << model::ToString(scenario.problem.state_space) << "\n"
             << "grid         " << g.dims().x() << " x " << g.dims().y() << " x " << g.dims().z() << " cells of "
             << FormatNumber(g.resolution()) << " m = " << g.num_cells() << " cells, out of bounds "
             << deform::ToString(params.out_of_bounds) << ", padding " << FormatNumber(scenario.grid->padding) << " m\n";

@@ -264,14 +264,6 @@ void CheckBodyLattice(const IniSection& body_section, const ScenarioBody& b, std
 
 // ---------------------------------------------------------------------------------- public
 
-const char* ToString(StateSpaceKind kind) {
-  switch (kind) {
-    case StateSpaceKind::kR3: return "r3";
-    case StateSpaceKind::kSE2: return "se2";
-    case StateSpaceKind::kSE3: return "se3";
-  }
-  return "?";
-}
 
 Eigen::Isometry3d ScenarioPose::ToIsometry() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -23,7 +23,7 @@ std::string Format(const Eigen::Vector3d& v, int n) {
 }
 
 // Reads start.* or goal.* for the given state space; keys the space does not use are errors.
-ScenarioPose ReadPose(const IniSection& s, const std::string& prefix, StateSpaceKind kind) {
+ScenarioPose ReadPose(const IniSection& s, const std::string& prefix, RigidBodySpace kind) {
   const auto forbid = [&](const std::string& key) {
     if (const IniEntry* e = s.Find(prefix + "." + key))
       e->Fail(std::string("not used with statespace ") + ToString(kind));
@@ -31,19 +31,19 @@ ScenarioPose ReadPose(const IniSection& s, const std::string& prefix, StateSpace
   ScenarioPose pose;
   pose.position.x() = s.Get(prefix + ".x").AsDouble();
   pose.position.y() = s.Get(prefix + ".y").AsDouble();
-  if (kind == StateSpaceKind::kSE2) {
+  if (kind == RigidBodySpace::kSE2) {
     forbid("z");
   } else {
     pose.position.z() = s.Get(prefix + ".z").AsDouble();
   }
-  if (kind == StateSpaceKind::kSE3) {
+  if (kind == RigidBodySpace::kSE3) {
     for (int a = 0; a < 3; ++a) pose.axis[a] = s.Get(prefix + ".axis." + kAxes[a]).AsDouble();
     if (!(pose.axis.norm() > 1e-12)) s.Find(prefix + ".axis.x")->Fail("the rotation axis must be non-zero");
     pose.axis.normalize();
   } else {
     for (const char* a : kAxes) forbid(std::string("axis.") + a);
   }
-  if (kind == StateSpaceKind::kR3) {
+  if (kind == RigidBodySpace::kTranslation3) {
     forbid("theta");
   } else {
     pose.theta = s.Get(prefix + ".theta").AsDouble();
@@ -51,17 +51,17 @@ ScenarioPose ReadPose(const IniSection& s, const std::string& prefix, StateSpace
   return pose;
 }
 
-StateSpaceKind ReadStateSpace(const IniSection& s) {
+RigidBodySpace ReadStateSpace(const IniSection& s) {
   if (const IniEntry* e = s.Find("statespace"))
-    return static_cast<StateSpaceKind>(e->AsChoice({"r3", "se2", "se3"}));
+    return static_cast<RigidBodySpace>(e->AsChoice({"r3", "se2", "se3"}));
   // OMPL.app's rule: SE(3) if the axis keys are present, SE(2) if there is no z either.
   for (const char* pose : {"start", "goal"})
     for (const char* a : kAxes)
-      if (s.Has(std::string(pose) + ".axis." + a)) return StateSpaceKind::kSE3;
+      if (s.Has(std::string(pose) + ".axis." + a)) return RigidBodySpace::kSE3;
   if (s.Has("start.z") || s.Has("goal.z"))
     s.Fail("cannot infer the state space: start.z/goal.z without axis keys; set statespace = r3, or give "
            "start.axis.* and start.theta for SE(3)");
-  return StateSpaceKind::kSE2;
+  return RigidBodySpace::kSE2;
 }
 
 void ReadVolume(const IniSection& s, ScenarioProblem* p) {
@@ -69,7 +69,7 @@ void ReadVolume(const IniSection& s, ScenarioProblem* p) {
   for (const char* side : {"min", "max"})
     for (const char* a : kAxes) any = any || s.Has(std::string("volume.") + side + "." + a);
   if (!any) return;
-  const int n = p->state_space == StateSpaceKind::kSE2 ? 2 : 3;
+  const int n = p->state_space == RigidBodySpace::kSE2 ? 2 : 3;
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
   for (int a = 0; a < n; ++a) {
     lo[a] = s.Get(std::string("volume.min.") + kAxes[a]).AsDouble();

@@ -22,30 +22,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
-std::string ToString(RigidBodySpace space) {
-  switch (space) {
-    case RigidBodySpace::kTranslation3:
-      return "r3";
-    case RigidBodySpace::kSE2:
-      return "se2";
-    case RigidBodySpace::kSE3:
-      return "se3";
-  }
-  return "unknown";
-}
-
-RigidBodySpace ParseRigidBodySpace(const std::string& name) {
-  std::string s;
-  for (char c : name) {
-    if (!std::isspace(static_cast<unsigned char>(c))) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  if (s == "r3") return RigidBodySpace::kTranslation3;
-  if (s == "se2") return RigidBodySpace::kSE2;
-  if (s == "se3") return RigidBodySpace::kSE3;
-  PLIANT_THROW_UNLESS(false, "ParseRigidBodySpace: unknown state space '" << name << "' (known: r3, se2, se3)");
-  return RigidBodySpace::kSE3;
-}
-
 ob::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds) {
   const int axes = space == RigidBodySpace::kSE2 ? 2 : 3;
   ob::RealVectorBounds bounds(static_cast<unsigned>(axes));

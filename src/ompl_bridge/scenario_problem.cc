@@ -18,15 +18,6 @@ namespace og = ompl::geometric;
 namespace pliant::ompl_bridge {
 namespace {
 
-RigidBodySpace ToRigidBodySpace(io::StateSpaceKind kind) {
-  switch (kind) {
-    case io::StateSpaceKind::kR3: return RigidBodySpace::kTranslation3;
-    case io::StateSpaceKind::kSE2: return RigidBodySpace::kSE2;
-    case io::StateSpaceKind::kSE3: return RigidBodySpace::kSE3;
-  }
-  throw std::invalid_argument("unknown state space kind");
-}
-
 std::string DescribeInfeasible(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X_WB) {
   int rigid = 0, outside = 0;
   for (const deform::PointContact& c : model.ComputeContacts(X_WB)) {
@@ -86,7 +77,7 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   params.out_of_bounds = scenario.grid ? scenario.grid->out_of_bounds : deform::OutOfBoundsPolicy::kInfeasible;
   auto model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
                                                                     io::BuildBody(scenario), params);
-  const RigidBodySpace space = ToRigidBodySpace(problem.state_space);
+  const RigidBodySpace space = problem.state_space;
   const RigidBodyStateMap map(space, space == RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0);
   const Eigen::AlignedBox3d volume = io::PlanningVolume(scenario);
 

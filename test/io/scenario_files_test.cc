@@ -66,7 +66,7 @@ TEST(ScenarioFiles, TripleWallMatchesTheSceneInCodeForAllFourOptions) {
   for (int option = 0; option < 4; ++option) {
     SCOPED_TRACE("option " + std::to_string(option));
     const Scenario scenario = LoadScenario(ScenarioFile("triple_wall.cfg"), TripleWallOverrides(option));
-    EXPECT_EQ(scenario.problem.state_space, StateSpaceKind::kR3);
+    EXPECT_EQ(scenario.problem.state_space, RigidBodySpace::kTranslation3);
     EXPECT_EQ(scenario.grid->out_of_bounds, deform::OutOfBoundsPolicy::kInfeasible);
     ExpectSameScene(scenario, test::TripleWall(option));
   }
@@ -99,7 +99,7 @@ TEST(ScenarioFiles, ComparisonSeesTheOptions) {
 
 TEST(ScenarioFiles, CubeWallMatchesTheSceneInCode) {
   const Scenario scenario = LoadScenario(ScenarioFile("cube_wall.cfg"));
-  EXPECT_EQ(scenario.problem.state_space, StateSpaceKind::kSE3);
+  EXPECT_EQ(scenario.problem.state_space, RigidBodySpace::kSE3);
   EXPECT_TRUE(scenario.problem.start.ToIsometry().linear().isIdentity(0.0));
   ExpectSameScene(scenario, test::CubeWall(false));
   // The overrides documented in the file give the rigid cube.

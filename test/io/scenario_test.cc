@@ -71,7 +71,7 @@ TEST(Scenario, ReadsTheBaseScenario) {
   const Scenario s = ParseScenario(kBase, "dir/base.cfg");
   EXPECT_EQ(s.source, "dir/base.cfg");
   EXPECT_EQ(s.problem.name, "base");  // file stem by default
-  EXPECT_EQ(s.problem.state_space, StateSpaceKind::kR3);
+  EXPECT_EQ(s.problem.state_space, RigidBodySpace::kTranslation3);
   EXPECT_EQ(s.problem.start.position, Eigen::Vector3d(0.05, 0.05, 0.05));
   EXPECT_EQ(s.problem.threshold, 1e-6);
   EXPECT_FALSE(s.problem.volume.has_value());
@@ -101,7 +101,7 @@ TEST(Scenario, InfersSe2AndSe3AsOmplAppDoes) {
       "[problem]\nstart.x = 0.05\nstart.y = 0.05\nstart.theta = 1.5\ngoal.x = 0.1\ngoal.y = 0.1\ngoal.theta = 0\n" +
           tail,
       "se2.cfg");
-  EXPECT_EQ(se2.problem.state_space, StateSpaceKind::kSE2);
+  EXPECT_EQ(se2.problem.state_space, RigidBodySpace::kSE2);
   EXPECT_EQ(se2.problem.start.theta, 1.5);
   EXPECT_TRUE(se2.problem.start.ToIsometry().isApprox(
       Eigen::Translation3d(0.05, 0.05, 0) * Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitZ())));
@@ -111,7 +111,7 @@ TEST(Scenario, InfersSe2AndSe3AsOmplAppDoes) {
       "goal.axis.y = 0\ngoal.axis.z = 1\ngoal.theta = 0\n" +
           tail,
       "se3.cfg");
-  EXPECT_EQ(se3.problem.state_space, StateSpaceKind::kSE3);
+  EXPECT_EQ(se3.problem.state_space, RigidBodySpace::kSE3);
   EXPECT_EQ(se3.problem.start.axis, Eigen::Vector3d::UnitX());  // normalised
   // z without axis keys cannot be inferred (R^3 must be explicit).
   EXPECT_EQ(ParseError(With("statespace = r3\n", "")),

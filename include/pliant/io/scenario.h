@@ -21,18 +21,11 @@
 #include <pliant/grid/grid_geometry.h>
 #include <pliant/grid/voxel_grid.h>
 #include <pliant/io/ini_file.h>
+#include <pliant/model/rigid_body_space.h>
 
 namespace pliant::io {
 
-/// Configuration space of the moving body.
-enum class StateSpaceKind {
-  kR3,   ///< Translation only (`statespace = r3`; never inferred).
-  kSE2,  ///< x, y, yaw in the world plane z = 0 (OMPL.app: start.x/y/theta, no z or axis keys).
-  kSE3,  ///< Translation + axis-angle rotation (OMPL.app: start.x/y/z, start.axis.*, start.theta).
-};
-
-/// "r3", "se2" or "se3".
-const char* ToString(StateSpaceKind kind);
+using model::RigidBodySpace;  // `statespace`: r3 (never inferred), se2, se3 (see ScenarioProblem)
 
 /// Name of the predefined empty-space material (D 1, S 0, object 0).
 inline constexpr const char* kEmptyMaterialName = "empty";
@@ -52,7 +45,7 @@ struct ScenarioPose {
 /// The `[problem]` section (OMPL.app key names).
 struct ScenarioProblem {
   std::string name;                            ///< `name`; defaults to the file's stem.
-  StateSpaceKind state_space = StateSpaceKind::kSE2;  ///< `statespace`, or inferred.
+  RigidBodySpace state_space = RigidBodySpace::kSE2;  ///< `statespace`, or inferred (OMPL.app rules).
   ScenarioPose start;                          ///< `start.*`.
   ScenarioPose goal;                           ///< `goal.*`.
   /// `volume.min.*`/`volume.max.*`: bounds of the body origin's position (SE(2): z = [0, 0]).

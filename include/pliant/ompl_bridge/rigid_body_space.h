@@ -10,21 +10,14 @@
 #include <ompl/base/State.h>
 #include <ompl/base/StateSpace.h>
 
+#include <pliant/model/rigid_body_space.h>
+
 namespace pliant::ompl_bridge {
 
-/// Configuration space of a rigid body.
-enum class RigidBodySpace {
-  kTranslation3,  ///< R^3: translation only, orientation fixed ("r3").
-  kSE2,           ///< SE(2): (x, y, yaw) in a horizontal plane at a fixed height ("se2").
-  kSE3,           ///< SE(3): translation and unit quaternion ("se3").
-};
-
-/// "r3", "se2" or "se3".
-std::string ToString(RigidBodySpace space);
-
-/// Inverse of ToString (case-insensitive, surrounding blanks ignored).
-/// @throws std::invalid_argument naming the value and the accepted names.
-RigidBodySpace ParseRigidBodySpace(const std::string& name);
+// The space kinds are the model layer's; the OMPL adapter uses them as they are.
+using model::ParseRigidBodySpace;
+using model::RigidBodySpace;
+using model::ToString;
 
 /// An OMPL state space of the given kind with translation bounds. SE(2) uses the x and y rows
 /// of the box only (its z is the plane height of the RigidBodyStateMap).
