@@ -54,12 +54,13 @@ ob::Cost DeformationIntegralObjective::stateCost(const ob::State* s) const {
 }
 
 ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const double step = si_->distance(s1, s2) / sampler_.SegmentCount(s1, s2);
+  const double distance = si_->distance(s1, s2);
   double total = 0.0, previous = 0.0;
-  const bool feasible = sampler_.VisitSubStates(s1, s2, [&](unsigned k, unsigned, const ob::State* s) {
+  // VisitSubStates passes the segment count n, so it is computed once per motion.
+  const bool feasible = sampler_.VisitSubStates(s1, s2, [&](unsigned k, unsigned n, const ob::State* s) {
     const double c = StateCostOrInfinity(*model_, sampler_.map(), s);
     if (std::isinf(c)) return false;
-    if (k > 0) total += 0.5 * (previous + c) * step;
+    if (k > 0) total += 0.5 * (previous + c) * (distance / n);
     previous = c;
     return true;
   });
