@@ -297,6 +297,50 @@ TEST(DeformationCostModel, EvaluateStateMatchesReferenceOnThesisScenes) {
   }
 }
 
+// The kernel gathers (D, S) through a 16-bit palette of the grid's distinct pairs, and from the
+// voxels when there are more than 65 536 of them. Both sides of that limit, on both the AVX2 and
+// the 4-lane paths, must match the reference: 42 × 42 × 40 = 70 560 cells, a soft block whose
+// cells carry distinct − 1 different sensitivities (the highest palette indices are exercised).
+TEST(DeformationCostModel, PaletteAndVoxelGathersMatchTheReference) {
+  for (const int distinct : {65536, 65537}) {
+    const GridGeometry g(Eigen::Isometry3d::Identity(), 0.01, {42, 42, 40});
+    auto env = std::make_shared<Grid>(g, DeformationVoxel::Empty());
+    int next = 0;
+    for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+      const GridIndex c = g.IndexOf(i);
+      if (c.x() < 2) continue;  // a free slab keeps the broad phase busy
+      const int k = next < distinct - 2 ? next++ : distinct - 2;  // distinct − 1 pairs + empty space
+      (*env)[i] = DeformationVoxel{0.75f, 0.5f + static_cast<float>(k) * 0x1p-14f, 1u};
+    }
+    ASSERT_EQ(next, distinct - 2);
+    EXPECT_EQ(internal::BuildCompactEnvironment(*env, grid::BuildSignedDistanceField(*env, [](const DeformationVoxel& v) {
+                                                  return v.is_material();
+                                                })).has_palette(),
+              distinct <= 65536);
+    MaterialShape cube;
+    cube.size = Eigen::Vector3d::Constant(0.06);
+    cube.material = DeformationVoxel{0.5f, 1.0f, 0u};
+    const auto body = std::make_shared<PointBody>(PointBody::FromShapes({cube}, 0.01));
+    const DeformationCostModel model(env, body);
+    core::Rng rng(77);
+    int compared = 0, paying = 0;
+    while (compared < 300) {
+      const Eigen::Isometry3d X =
+          test::RandomPose(&rng, Eigen::Vector3d(0.0, 0.05, 0.0), Eigen::Vector3d(0.2, 0.37, 0.4));
+      const ReferenceCost expected = Reference(*env, *body, OutOfBoundsPolicy::kInfeasible, X);
+      if (expected.ambiguous) continue;
+      for (const bool avx2 : {true, false}) {
+        const StateCost actual = internal::EvaluateStateKernel(model, X, avx2);
+        ASSERT_EQ(actual.feasible, expected.feasible) << distinct << " avx2 " << avx2;
+        ASSERT_NEAR(actual.cost, expected.cost, 1e-4 * std::max(1.0, expected.cost)) << distinct << " avx2 " << avx2;
+      }
+      ++compared;
+      paying += expected.feasible && expected.cost > 0.0 ? 1 : 0;
+    }
+    EXPECT_GT(paying, 50) << distinct;
+  }
+}
+
 // ICRA 2014 regression: options 1–3 of the triple wall give identical costs (0.5 per voxel);
 // option 0 (rigid/rigid) is infeasible exactly where the others pay.
 TEST(DeformationCostModel, TripleWallOptionsAgree) {

@@ -121,7 +121,9 @@ inline DeformationCostModel::DeformationCostModel(std::shared_ptr<const grid::Vo
       params_(params),
       sdf_(std::make_shared<const grid::SignedDistanceField>(
           internal::ValidateAndBuildSdf(environment_.get(), body_.get(), params))),
-      body_tree_(std::make_shared<const internal::BodySphereTree>(internal::BuildBodySphereTree(*body_))) {}
+      body_tree_(std::make_shared<const internal::BodySphereTree>(internal::BuildBodySphereTree(*body_))),
+      compact_(std::make_shared<const internal::CompactEnvironment>(
+          internal::BuildCompactEnvironment(*environment_, *sdf_))) {}
 
 inline DeformationCostModel DeformationCostModel::WithBody(std::shared_ptr<const PointBody> body) const {
   PLIANT_THROW_UNLESS(body != nullptr, "DeformationCostModel::WithBody: body is null");
@@ -147,7 +149,10 @@ inline bool EvaluatePointRun(const StateKernelInput& all, int begin, int end, bo
   else
 #endif
 #if PLIANT_DEFORM_VECTOR_KERNEL
-    VectorStateKernel<Float4, Int4>(in, ScalarGather{}, &sums);
+    if (in.material)
+      VectorStateKernel<Float4, Int4>(in, ScalarPaletteGather{in.material, in.palette_d, in.palette_s}, &sums);
+    else
+      VectorStateKernel<Float4, Int4>(in, ScalarGather{in.env}, &sums);
 #endif
   (void)allow_avx2;
   ScalarStateKernel(in, &sums);  // the last n mod lanes points (all of them without SIMD)
@@ -161,7 +166,8 @@ inline bool EvaluatePointRun(const StateKernelInput& all, int begin, int end, bo
 /// both paths against the same baseline).
 ///
 /// Broad phase: a node of the body's sphere tree (centre c, radius r) is skipped when its
-/// sphere lies inside the grid and the distance field at the cell holding c exceeds
+/// sphere lies inside the grid and the distance field at the cell holding c (read from
+/// CompactEnvironment, rounded down to half cells, so never larger than the SDF) exceeds
 /// r + √3·res: every point of the node is within r of c, a point's cell centre within
 /// (√3/2)·res of the point, and c's cell centre within (√3/2)·res of c, so no point can share
 /// a cell with material (non-material cells cost 0 and are feasible, Eq. 3.1). Skipping is
@@ -174,10 +180,15 @@ inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Ei
     return result;
   }
   const BodySphereTree& tree = *model.body_tree_;
+  const CompactEnvironment& compact = *model.compact_;
   const grid::GridGeometry& g = model.environment().geometry();
   const CellTransform cells(g, X_WB);
+  const bool palette = compact.has_palette();
   const StateKernelInput in{cells,
                             model.environment().data(),
+                            palette ? compact.material.data() : nullptr,
+                            palette ? compact.palette_d.data() : nullptr,
+                            palette ? compact.palette_s.data() : nullptr,
                             tree.x.data(),
                             tree.y.data(),
                             tree.z.data(),
@@ -186,7 +197,7 @@ inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Ei
                             static_cast<int>(tree.x.size()),
                             model.out_of_bounds_voxel(),
                             model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible};
-  const float* distance = model.sdf().distances().data();
+  const std::uint8_t* clearance_half_cells = compact.clearance.data();
   const float inv_res = static_cast<float>(1.0 / g.resolution());
   constexpr float kSqrt3 = 1.7320508f, kSlack = 1e-3f;  // cells
   StateKernelSums sums;
@@ -212,7 +223,7 @@ inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Ei
     if (inside) {
       const std::int32_t linear = static_cast<std::int32_t>(u[0]) + cells.nx * static_cast<std::int32_t>(u[1]) +
                                   cells.nxy * static_cast<std::int32_t>(u[2]);
-      clearance = distance[linear] * inv_res;
+      clearance = 0.5f * static_cast<float>(clearance_half_cells[linear]);
     }
     if (inside && clearance > rho + kSqrt3) {  // nothing of this subtree can touch material
       flush();

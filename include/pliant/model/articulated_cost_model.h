@@ -8,6 +8,10 @@
 /// DeformationCostModel::WithBody from one model, so they share the environment grid and its
 /// signed distance field (built once). Each link is evaluated at its pose X_WL(q) exactly as a
 /// rigid body would be; the arm's cost is the sum. Links do not interact (no self-contact).
+/// Links whose pose does not depend on q (the root and links welded to it by fixed joints, e.g.
+/// an arm's base) are evaluated once at construction, at their pose for the identity base
+/// X_WR; EvaluateState reuses that result whenever the link's pose in the data is bit-for-bit
+/// that pose, so the cached value is exactly what evaluating would give.
 #pragma once
 
 #include <memory>
@@ -72,7 +76,10 @@ class ArticulatedCostModel final {
     deform::StateCost total;
     for (std::size_t l = 0; l < links_.size(); ++l) {
       if (!links_[l]) continue;
-      const deform::StateCost c = links_[l]->EvaluateState(data.X_WL[l]);
+      const StaticLink* fixed = static_links_[l] ? &*static_links_[l] : nullptr;
+      const deform::StateCost c = fixed && fixed->X_WL.matrix() == data.X_WL[l].matrix()
+                                      ? fixed->cost
+                                      : links_[l]->EvaluateState(data.X_WL[l]);
       total.num_infeasible_points += c.num_infeasible_points;
       total.num_out_of_bounds_points += c.num_out_of_bounds_points;
       if (!c.feasible) {
@@ -135,6 +142,17 @@ class ArticulatedCostModel final {
     links_.resize(static_cast<std::size_t>(body.num_links()));
     for (int l = 0; l < body.num_links(); ++l)
       if (body.link_body(l)) links_[static_cast<std::size_t>(l)].emplace(environment_model.WithBody(body.link_body(l)));
+    // Static links: every joint between the link and the root is fixed. Any q gives their pose.
+    static_links_.resize(links_.size());
+    KinematicData data(*tree_);
+    ForwardKinematics(*tree_, data.q, &data);
+    for (int l = 0; l < tree_->num_links(); ++l) {
+      bool fixed = true;
+      for (int j = tree_->link(l).parent_joint; j >= 0 && fixed; j = tree_->link(tree_->joint(j).parent_link).parent_joint)
+        fixed = tree_->joint(j).type == JointType::kFixed;
+      const auto& m = links_[static_cast<std::size_t>(l)];
+      if (fixed && m) static_links_[static_cast<std::size_t>(l)] = StaticLink{data.X_WL[l], m->EvaluateState(data.X_WL[l])};
+    }
   }
   void CheckData(const KinematicData& data, const char* who) const {
     PLIANT_THROW_UNLESS(static_cast<int>(data.X_WL.size()) == tree_->num_links(),
@@ -142,8 +160,15 @@ class ArticulatedCostModel final {
                                                  << tree_->name() << "' has " << tree_->num_links());
   }
 
+  /// A link that never moves relative to the base, with its state cost at the identity base.
+  struct StaticLink {
+    Eigen::Isometry3d X_WL;
+    deform::StateCost cost;
+  };
+
   std::shared_ptr<const KinematicTree> tree_;
   std::vector<std::optional<deform::DeformationCostModel>> links_;
+  std::vector<std::optional<StaticLink>> static_links_;
 };
 
 }  // namespace pliant::model

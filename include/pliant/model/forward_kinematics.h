@@ -68,9 +68,29 @@ inline void ForwardKinematics(const KinematicTree& tree, const Eigen::VectorXd& 
                                                      << tree.num_links());
   data->q = q;
   data->X_WL[0] = X_WR;
-  for (const Joint& joint : tree.joints())  // topological order: the parent pose is ready
-    data->X_WL[joint.child_link] =
-        data->X_WL[joint.parent_link] * joint.X_PJ * JointMotion(joint, JointValue(joint, q));
+  for (const Joint& joint : tree.joints()) {  // topological order: the parent pose is ready
+    // X_WC = X_WP · X_PJ · M(value), composed as rotations and translations (M is a pure
+    // rotation or a pure translation), which is cheaper than two general products.
+    const Eigen::Isometry3d& X_WP = data->X_WL[joint.parent_link];
+    Eigen::Isometry3d& X_WC = data->X_WL[joint.child_link];
+    const Eigen::Matrix3d R_WJ = X_WP.linear() * joint.X_PJ.linear();
+    Eigen::Vector3d p_WJ = X_WP.linear() * joint.X_PJ.translation() + X_WP.translation();
+    switch (joint.type) {
+      case JointType::kRevolute:
+      case JointType::kContinuous:
+        X_WC.linear() = R_WJ * Eigen::AngleAxisd(JointValue(joint, q), joint.axis).toRotationMatrix();
+        break;
+      case JointType::kPrismatic:
+        p_WJ += R_WJ * (JointValue(joint, q) * joint.axis);
+        X_WC.linear() = R_WJ;
+        break;
+      case JointType::kFixed:
+        X_WC.linear() = R_WJ;
+        break;
+    }
+    X_WC.translation() = p_WJ;
+    X_WC.makeAffine();
+  }
 }
 
 namespace internal {
