@@ -82,7 +82,7 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   ompl_bridge::ProblemOptions options;
   options.objective = ompl_bridge::ParseObjectiveKind(b.objective);
   options.planner_name = p.planner;
-  options.p = b.p;
+  options.p = p.p.value_or(b.p);  // `<planner>.pliant.p` wins over `[benchmark] pliant.p`
   options.variant = Variant(b.variant);
   const auto make_problem = [&]() {
     try {
@@ -94,6 +94,12 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
     }
   };
   BenchPlanner result{make_problem(), nullptr, "", {}};
+  if (p.p && result.problem.objective != ompl_bridge::ObjectiveKind::kWeighted)
+    FailAt(p.file, p.p_line,
+           "[planner] " + p.planner + ".pliant.p = '" + FormatNumber(*p.p) +
+               "': p weighs the weighted objective, but this config uses the " +
+               ompl_bridge::ToString(result.problem.objective) +
+               " objective (set [benchmark] pliant.objective = weighted)");
   og::SimpleSetup& setup = *result.problem.setup;
   std::optional<double> threshold = config.scenario.problem.objective_threshold;
   for (const io::BenchmarkSetting& c : p.context)
@@ -124,7 +130,7 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   si->params().getParams(result.common);
   result.common["objective"] = ompl_bridge::ToString(result.problem.objective);
   if (result.problem.objective == ompl_bridge::ObjectiveKind::kWeighted) {
-    result.common["objective.p"] = FormatNumber(b.p);
+    result.common["objective.p"] = FormatNumber(options.p);
     result.common["objective.variant"] = b.variant;
   }
   if (threshold) result.common["objective.threshold"] = FormatNumber(*threshold);
@@ -132,13 +138,16 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
 }
 
 int RunBenchRun(const BenchRunOptions& options) {
-  // A memory cap for this process only (the parent records what happens when it is hit).
+  // A memory cap for this process only (the parent records what happens when it is hit). Not in
+  // sanitizer builds: ASan reserves terabytes of address space, so any RLIMIT_AS kills it at once.
+#ifndef PLIANT_SANITIZE
   if (options.mem_limit_mb > 0.0) {
     const double bytes = options.mem_limit_mb * 1024.0 * 1024.0;
     struct rlimit limit {};
     limit.rlim_cur = limit.rlim_max = bytes >= 1.8e19 ? RLIM_INFINITY : static_cast<rlim_t>(bytes);
     setrlimit(RLIMIT_AS, &limit);
   }
+#endif
   nlohmann::json result;
   try {
     const io::BenchmarkConfig config = io::LoadBenchmarkConfig(options.config, options.defines, BenchPlannerNames());

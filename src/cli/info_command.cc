@@ -40,11 +40,12 @@ nlohmann::json CountMaterials(const io::Scenario& scenario, const std::vector<de
 }  // namespace
 
 int RunInfo(const InfoOptions& options, const std::string& /*argv0*/) {
-  const io::Scenario scenario = io::LoadScenario(options.scenario, options.defines);
+  const io::Scenario scenario = io::LoadOmplAppProblem(options.scenario, options.defines);  // [benchmark] ignored
   const auto environment = io::BuildEnvironment(scenario);
   const auto body = io::BuildBody(scenario);
   deform::DeformationCostModelParams params;
-  params.out_of_bounds = scenario.grid->out_of_bounds;
+  params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
+  const double padding = scenario.grid ? scenario.grid->padding : 0.0;  // mesh worlds may have no [pliant.grid]
   const deform::DeformationCostModel model(environment, body, params);
   const grid::GridGeometry& g = environment->geometry();
   std::vector<deform::DeformationVoxel> body_materials;
@@ -62,7 +63,7 @@ int RunInfo(const InfoOptions& options, const std::string& /*argv0*/) {
                   {"cells", g.num_cells()},
                   {"extent", {g.extent().x(), g.extent().y(), g.extent().z()}},
                   {"out_of_bounds", deform::ToString(params.out_of_bounds)},
-                  {"padding", scenario.grid->padding}};
+                  {"padding", padding}};
   info["voxels"] = CountMaterials(scenario, environment->values());
   info["body"] = {{"points", body->size()}, {"radius", body->radius()},
                   {"materials", CountMaterials(scenario, body_materials)}};
@@ -79,7 +80,7 @@ int RunInfo(const InfoOptions& options, const std::string& /*argv0*/) {
             << model::ToString(scenario.problem.state_space) << "\n"
             << "grid         " << g.dims().x() << " x " << g.dims().y() << " x " << g.dims().z() << " cells of "
             << FormatNumber(g.resolution()) << " m = " << g.num_cells() << " cells, out of bounds "
-            << deform::ToString(params.out_of_bounds) << ", padding " << FormatNumber(scenario.grid->padding) << " m\n";
+            << deform::ToString(params.out_of_bounds) << ", padding " << FormatNumber(padding) << " m\n";
   std::cout << "voxels       ";
   for (const auto& m : info["voxels"])
     std::cout << m["material"].get<std::string>() << " " << m["count"].get<std::int64_t>() << "  ";

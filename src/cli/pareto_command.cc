@@ -223,7 +223,7 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0) {
   params.astar.lattice = scenario.problem.state_space == model::RigidBodySpace::kSE2 ? planning::LatticeKind::kSE2
                                                                                      : planning::LatticeKind::kTranslation3;
   deform::DeformationCostModelParams model_params;
-  model_params.out_of_bounds = scenario.grid->out_of_bounds;
+  model_params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
   const auto model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
                                                                           io::BuildBody(scenario), model_params);
   const planning::DeformationAStar lattice(model, params.astar);

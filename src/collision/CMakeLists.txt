@@ -2,6 +2,7 @@
 # Debian's FCL 0.7 CMake config defines the target `fcl` (it brings libccd and octomap).
 find_package(fcl REQUIRED CONFIG)
 add_library(pliant_collision
+  articulated_collision_checker.cc
   hybrid_checker.cc
   mesh_collision_checker.cc)
 add_library(pliant::collision ALIAS pliant_collision)

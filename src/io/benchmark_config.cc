@@ -115,7 +115,8 @@ void CheckContextValue(const IniEntry& e, const std::string& key) {
 // OMPL.app's [planner] rules (BenchmarkOptions.cpp): `p =` adds a config of planner p;
 // `p.param = v` sets a parameter of the last config of p (adding one if there is none);
 // `p.name = Alias` renames it; `problem.key = v` overrides the context of the most recent
-// config, or of the next one if none exists yet.
+// config, or of the next one if none exists yet. pliant adds `p.pliant.p = w` (the last
+// config's Pareto weight).
 std::vector<BenchmarkPlanner> ReadPlannerSections(const IniFile& ini, const std::vector<std::string>& known) {
   std::vector<BenchmarkPlanner> planners;
   std::vector<BenchmarkSetting> pending_context;
@@ -161,6 +162,15 @@ std::vector<BenchmarkPlanner> ReadPlannerSections(const IniFile& ini, const std:
         if (!std::all_of(alias.begin(), alias.end(), IsAliasChar))
           e.Fail("a planner name may use letters, digits and _ - . + only");
         last_of(e, head).alias = alias;
+      } else if (tail.rfind("pliant.", 0) == 0) {
+        // pliant's per-config keys; everything else after `<planner>.` is an OMPL parameter.
+        if (tail != "pliant.p") e.Fail("unknown per-planner pliant key '" + tail + "' (known: pliant.p)");
+        BenchmarkPlanner& p = last_of(e, head);
+        if (p.p) e.Fail("pliant.p set twice for this planner config (first at line " + std::to_string(p.p_line) + ")");
+        const double weight = e.AsDouble();
+        if (!(weight >= 0.0 && weight <= 1.0)) e.Fail("the Pareto weight p must be in [0, 1]");
+        p.p = weight;
+        p.p_line = e.line;
       } else {
         BenchmarkPlanner& p = last_of(e, head);
         for (const BenchmarkSetting& other : p.params)

@@ -12,6 +12,7 @@
 #include <pliant/io/ini_file.h>
 #include <pliant/io/mesh_loader.h>
 #include <pliant/io/robot_loader.h>
+#include <pliant/model/shape_mesh.h>
 #include <pliant/model/triangle_mesh.h>
 #include <pliant/model/voxelize.h>
 
@@ -46,6 +47,24 @@ deform::DeformationVoxel AsMaterial(const IniEntry& e) {
   return voxel;
 }
 
+// "A B, C D": comma-separated pairs of two distinct link names.
+void ReadIgnoredPairs(const IniEntry& e, RobotSection* robot) {
+  robot->self_collision_ignore_entry = e;
+  std::istringstream items(e.value);
+  int n = 0;
+  for (std::string item; std::getline(items, item, ',');) {
+    ++n;
+    std::istringstream in(item);
+    std::vector<std::string> names;
+    for (std::string name; in >> name;) names.push_back(name);
+    if (names.size() != 2)
+      e.Fail("pair " + std::to_string(n) + " '" + item + "' must be two link names (pairs separated by commas)");
+    if (names[0] == names[1]) e.Fail("pair " + std::to_string(n) + " names link '" + names[0] + "' twice");
+    robot->self_collision_ignore.emplace_back(names[0], names[1]);
+  }
+  if (n == 0 || e.value.back() == ',') e.Fail("expected link pairs 'A B, C D'");
+}
+
 std::string Resolve(const std::string& path, const fs::path& root) {
   const fs::path p(path);
   return (p.is_absolute() ? p : root / p).lexically_normal().string();
@@ -69,7 +88,41 @@ void ReadRobotSection(const IniSection& s, const fs::path& file_dir, RobotSectio
     e.MarkConsumed();
     robot->link_materials.push_back(RobotLinkMaterial{e.key.substr(9), AsMaterial(e)});
   }
+  if (const IniEntry* e = s.Find("self_collision")) robot->self_collision = e->AsBool();
+  if (const IniEntry* e = s.Find("self_collision.ignore")) ReadIgnoredPairs(*e, robot);
+  if (const IniEntry* e = s.Find("rigid_environment"))
+    robot->rigid_environment = e->AsChoice({"exact", "voxel"}) == 0 ? RigidEnvironment::kExact : RigidEnvironment::kVoxel;
   s.CheckAllConsumed();
+}
+
+bool IsRigidShape(const deform::MaterialShape& shape) { return shape.material.deformability == 0.0f; }
+
+// Under rigid_environment = exact: rigid shapes become meshes, so a later `empty` shape cannot
+// carve them, and deformable links (which get no mesh) would pass through them unjudged.
+void CheckExactEnvironment(const IniFile& ini, const RobotScenario& scenario) {
+  const std::vector<deform::MaterialShape>& shapes = scenario.environment.environment_shapes;
+  std::vector<const IniSection*> sections;  // the shape sections, in the order of `shapes`
+  for (const IniSection* s : ini.SectionsWithPrefix("pliant."))
+    if (s->name().rfind("pliant.box.", 0) == 0 || s->name().rfind("pliant.cylinder.", 0) == 0) sections.push_back(s);
+  bool any_rigid = false;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    if (!IsRigidShape(shapes[i])) continue;
+    any_rigid = true;
+    const Eigen::AlignedBox3d rigid = deform::ShapeBounds(shapes[i], 0.0);
+    for (std::size_t j = i + 1; j < shapes.size() && j < sections.size(); ++j) {
+      if (!(shapes[j].material == deform::DeformationVoxel::Empty())) continue;
+      const Eigen::AlignedBox3d overlap = rigid.intersection(deform::ShapeBounds(shapes[j], 0.0));
+      if (!overlap.isEmpty() && (overlap.sizes().array() > 0.0).all())
+        sections[j]->Fail("carves rigid shape '" + shapes[i].name + "', which [pliant.robot] rigid_environment = exact "
+                          "checks as a solid mesh (set rigid_environment = voxel to carve it in the grid)");
+    }
+  }
+  if (!any_rigid) return;
+  const IniSection& robot = ini.GetSection(kRobotSection);
+  for (const IniEntry& e : robot.entries())
+    if ((e.key == "material" || e.key.rfind("material.", 0) == 0) && AsMaterial(e).deformability > 0.0f)
+      e.Fail("a deformable link is judged by the voxel grid only, but rigid_environment = exact takes the rigid "
+             "shapes out of the grid (set rigid_environment = voxel)");
 }
 
 }  // namespace
@@ -104,6 +157,7 @@ RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::
   scenario.environment.source = path;
   scenario.environment.problem.name = scenario.name;
   internal::ReadEnvironmentSections(ini, &scenario.environment);
+  if (scenario.robot.rigid_environment == RigidEnvironment::kExact) CheckExactEnvironment(ini, scenario);
   ini.CheckAllConsumed();
   return scenario;
 }
@@ -117,31 +171,90 @@ model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario) {
     throw ConfigError(scenario.source + ": start.q has " + std::to_string(scenario.start_q.size()) +
                           " values, robot '" + tree.name() + "' has " + std::to_string(n) + " coordinates",
                       scenario.source, 0);
+  for (const auto& [first, second] : scenario.robot.self_collision_ignore)
+    for (const std::string& name : {first, second})
+      if (tree.FindLink(name) < 0) {
+        std::string known;
+        for (const model::Link& link : tree.links()) known += (known.empty() ? "" : ", ") + link.name;
+        const std::string problem = "robot '" + tree.name() + "' has no link '" + name + "' (links: " + known + ")";
+        if (scenario.robot.self_collision_ignore_entry) scenario.robot.self_collision_ignore_entry->Fail(problem);
+        throw ConfigError(scenario.source + ": self_collision.ignore: " + problem, scenario.source, 0);
+      }
   return tree;
 }
 
-model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree) {
-  std::map<std::string, deform::DeformationVoxel> materials;
+namespace {
+
+// A mesh collision file in the link frame: loaded, scaled, posed by X_LG.
+model::TriangleMesh LinkMeshPart(const model::CollisionGeometry& g) {
+  Eigen::Affine3d X = Eigen::Affine3d(g.X_LG.matrix());
+  X = X * Eigen::Scaling(g.mesh_scale);
+  return model::TransformMesh(LoadTriangleMesh(g.mesh_path), X);
+}
+
+// Material of every link: `material.LINK` or the default.
+std::vector<deform::DeformationVoxel> LinkMaterials(const RobotScenario& scenario, const model::KinematicTree& tree,
+                                                    const char* who) {
+  std::vector<deform::DeformationVoxel> materials(static_cast<std::size_t>(tree.num_links()), scenario.robot.material);
   for (const RobotLinkMaterial& m : scenario.robot.link_materials) {
-    PLIANT_THROW_UNLESS(tree.FindLink(m.link) >= 0,
-                        "BuildRobotBodies: material." << m.link << ": robot '" << tree.name() << "' has no such link");
-    materials[m.link] = m.voxel;
+    const int l = tree.FindLink(m.link);
+    PLIANT_THROW_UNLESS(l >= 0, who << ": material." << m.link << ": robot '" << tree.name() << "' has no such link");
+    materials[static_cast<std::size_t>(l)] = m.voxel;
   }
+  return materials;
+}
+
+}  // namespace
+
+std::vector<model::TriangleMesh> LoadLinkCollisionMeshes(const RobotScenario& scenario,
+                                                         const model::KinematicTree& tree) {
+  const std::vector<deform::DeformationVoxel> materials = LinkMaterials(scenario, tree, "LoadLinkCollisionMeshes");
+  std::vector<model::TriangleMesh> meshes(static_cast<std::size_t>(tree.num_links()));
+  for (int l = 0; l < tree.num_links(); ++l) {
+    if (materials[static_cast<std::size_t>(l)].deformability > 0.0f) continue;
+    for (const model::CollisionGeometry& g : tree.link(l).collisions)
+      model::AppendMesh(g.type == model::GeometryType::kMesh ? LinkMeshPart(g) : model::MakeGeometryMesh(g),
+                        &meshes[static_cast<std::size_t>(l)]);
+  }
+  return meshes;
+}
+
+std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildRobotEnvironment(const RobotScenario& scenario) {
+  if (scenario.robot.rigid_environment == RigidEnvironment::kVoxel) return BuildEnvironment(scenario.environment);
+  Scenario soft = scenario.environment;
+  soft.environment_shapes.clear();
+  for (const deform::MaterialShape& shape : scenario.environment.environment_shapes)
+    if (!IsRigidShape(shape)) soft.environment_shapes.push_back(shape);
+  return BuildEnvironment(soft);
+}
+
+model::TriangleMesh BuildRigidEnvironmentMesh(const RobotScenario& scenario) {
+  model::TriangleMesh mesh_W;
+  if (scenario.robot.rigid_environment == RigidEnvironment::kVoxel) return mesh_W;
+  const double padding = scenario.environment.grid ? scenario.environment.grid->padding : 0.0;
+  for (deform::MaterialShape shape : scenario.environment.environment_shapes) {
+    if (!IsRigidShape(shape)) continue;
+    shape.size.array() += 2.0 * padding;  // as RasterizeShapes grows a material shape
+    shape.radius += padding;
+    shape.length += 2.0 * padding;
+    model::AppendMesh(model::MakeShapeMesh(shape), &mesh_W);
+  }
+  return mesh_W;
+}
+
+model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree) {
+  const std::vector<deform::DeformationVoxel> materials = LinkMaterials(scenario, tree, "BuildRobotBodies");
   const double resolution = scenario.robot.resolution;
   std::vector<std::shared_ptr<const deform::PointBody>> bodies;
   for (const model::Link& link : tree.links()) {
-    const auto it = materials.find(link.name);
-    const deform::DeformationVoxel material = it != materials.end() ? it->second : scenario.robot.material;
+    const deform::DeformationVoxel material = materials[bodies.size()];
     // Meshes are merged into one link-frame mesh (one lattice, no double points); primitives
     // are sampled on the same lattice and appended.
     model::TriangleMesh mesh_L;
     std::vector<deform::MaterialShape> shapes;
     for (const model::CollisionGeometry& g : link.collisions) {
       if (g.type == model::GeometryType::kMesh) {
-        const model::TriangleMesh part = LoadTriangleMesh(g.mesh_path);
-        Eigen::Affine3d X = Eigen::Affine3d(g.X_LG.matrix());
-        X = X * Eigen::Scaling(g.mesh_scale);
-        model::AppendMesh(model::TransformMesh(part, X), &mesh_L);
+        model::AppendMesh(LinkMeshPart(g), &mesh_L);
         continue;
       }
       deform::MaterialShape s;

@@ -127,13 +127,27 @@ double ArticulatedMotionSampler::max_lever_arm() const {
 
 // ----------------------------------------------------------------------------------------------
 ArticulatedValidityChecker::ArticulatedValidityChecker(const ob::SpaceInformationPtr& si, ArticulatedStateCost cost)
-    : StateValidityChecker(si), cost_(std::move(cost)) {
+    : ArticulatedValidityChecker(si, std::move(cost), nullptr) {}
+
+ArticulatedValidityChecker::ArticulatedValidityChecker(
+    const ob::SpaceInformationPtr& si, ArticulatedStateCost cost,
+    std::shared_ptr<const collision::ArticulatedCollisionChecker> rigid)
+    : StateValidityChecker(si), cost_(std::move(cost)), rigid_(std::move(rigid)) {
   Checked(si, "ArticulatedValidityChecker");
   cost_.map().CheckCompatible(*si->getStateSpace());
+  PLIANT_THROW_UNLESS(!rigid_ || rigid_->num_links() == cost_.model().tree().num_links(),
+                      "ArticulatedValidityChecker: the rigid checker has " << rigid_->num_links() << " links, tree '"
+                                                                           << cost_.model().tree().name() << "' has "
+                                                                           << cost_.model().tree().num_links());
 }
 
 bool ArticulatedValidityChecker::isValid(const ob::State* state) const {
-  return si_->satisfiesBounds(state) && cost_.Evaluate(state).feasible;
+  if (!si_->satisfiesBounds(state)) return false;
+  const model::KinematicTree& tree = cost_.model().tree();
+  model::KinematicData data(tree);
+  model::ForwardKinematics(tree, cost_.map().ToConfiguration(state), &data);
+  if (rigid_ && rigid_->Collides(data.X_WL)) return false;
+  return cost_.model().EvaluateState(data).feasible;
 }
 
 ArticulatedMotionValidator::ArticulatedMotionValidator(const ob::SpaceInformationPtr& si,

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -25,14 +26,22 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
   deform::DeformationCostModelParams params;
   params.out_of_bounds = scenario.environment.grid->out_of_bounds;
   problem.model = std::make_shared<const model::ArticulatedCostModel>(
-      problem.tree, bodies, io::BuildEnvironment(scenario.environment), params);
+      problem.tree, bodies, io::BuildRobotEnvironment(scenario), params);
+  const model::TriangleMesh rigid_environment_W = io::BuildRigidEnvironmentMesh(scenario);
+  if (scenario.robot.self_collision || rigid_environment_W.num_triangles() > 0) {
+    collision::ArticulatedCollisionOptions rigid_options;
+    rigid_options.self_collision = scenario.robot.self_collision;
+    rigid_options.ignored_pairs = scenario.robot.self_collision_ignore;
+    problem.rigid = std::make_shared<const collision::ArticulatedCollisionChecker>(
+        *problem.tree, io::LoadLinkCollisionMeshes(scenario, *problem.tree), rigid_environment_W, rigid_options);
+  }
 
   const ob::StateSpacePtr space = MakeJointStateSpace(*problem.tree);
   const JointStateMap map(*problem.tree);
   problem.cost = std::make_shared<const ArticulatedStateCost>(problem.model, map);
   problem.setup = std::make_shared<og::SimpleSetup>(space);
   const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
-  si->setStateValidityChecker(std::make_shared<ArticulatedValidityChecker>(si, *problem.cost));
+  si->setStateValidityChecker(std::make_shared<ArticulatedValidityChecker>(si, *problem.cost, problem.rigid));
   si->setMotionValidator(std::make_shared<ArticulatedMotionValidator>(si, *problem.model, map));
 
   ob::ScopedState<> start(space), goal(space);
@@ -44,6 +53,17 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
     PLIANT_THROW_UNLESS(si->satisfiesBounds(states[i]), scenario.source << ": " << names[i]
                                                                         << " is outside the joint limits of '"
                                                                         << problem.tree->name() << "'");
+    if (problem.rigid) {
+      model::KinematicData data(*problem.tree);
+      model::ForwardKinematics(*problem.tree, i == 0 ? scenario.start_q : scenario.goal_q, &data);
+      if (const std::optional<collision::LinkCollision> c = problem.rigid->FindCollision(data.X_WL))
+        throw std::invalid_argument(
+            scenario.source + ": " + names[i] + " is in collision: " + c->link_name + " touches " + c->other_name +
+            (c->other == collision::LinkCollision::kEnvironment
+                 ? " (exact check of the rigid shapes)"
+                 : " (exact self-collision check; if these links may touch, list them in [pliant.robot] "
+                   "self_collision.ignore)"));
+    }
     PLIANT_THROW_UNLESS(problem.cost->Evaluate(states[i]).feasible,
                         scenario.source << ": " << names[i] << " is deformation-infeasible (rigid contact or "
                                         << "outside the grid)");
@@ -73,9 +93,12 @@ RobotPathReport EvaluateRobotPath(const RobotProblem& problem, const og::PathGeo
   report.length = path.length();
   const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
   const ArticulatedMotionSampler sampler(si.get(), *problem.model, problem.cost->map());
+  model::KinematicData data(*problem.tree);
   auto visit = [&](const ob::State* s, bool charge) {
-    const deform::StateCost c = problem.cost->Evaluate(s);
-    report.feasible = report.feasible && si->satisfiesBounds(s) && c.feasible;
+    model::ForwardKinematics(*problem.tree, problem.cost->map().ToConfiguration(s), &data);
+    const deform::StateCost c = problem.model->EvaluateState(data);
+    const bool touches = problem.rigid && problem.rigid->Collides(data.X_WL);
+    report.feasible = report.feasible && si->satisfiesBounds(s) && !touches && c.feasible;
     if (c.feasible) {
       report.max_state_cost = std::max(report.max_state_cost, c.cost);
       if (charge) report.deformation_cost += c.cost;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
@@ -172,6 +173,31 @@ GTEST_TEST_F(PliantBench, BadConfigExitsOneNamingFileLineAndValue) {
   const Outcome shard = Bench("--shard 3/2");
   EXPECT_EQ(shard.exit_code, 1) << shard.out;
   EXPECT_NE(shard.out.find("--shard expects I/N with 1 <= I <= N, got '3/2'"), std::string::npos) << shard.out;
+}
+
+GTEST_TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {
+  // Lines 13-16: an RRT* config with its own p, and one with [benchmark] pliant.p (0.5).
+  std::ofstream(config_, std::ios::app)
+      << "rrtstar =\nrrtstar.name = RRTstar_p0.1\nrrtstar.pliant.p = 0.1\nrrtstar =\n";
+  const fs::path log = dir_ / "p.log";
+  const Outcome bench = Bench("--runs 1 --time 0.2 --planner rrtstar --out " + log.string());
+  ASSERT_EQ(bench.exit_code, 0) << bench.out;
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t own = text.find("\ngeometric_RRTstar_p0.1\n"), shared = text.find("\ngeometric_RRTstar\n");
+  ASSERT_NE(own, std::string::npos) << text;
+  ASSERT_NE(shared, std::string::npos) << text;
+  // Each config's settings lines follow its name: objective.p is the config's own weight.
+  EXPECT_EQ(text.find("objective.p = ", own), text.find("objective.p = 0.1\n", own));
+  EXPECT_EQ(text.find("objective.p = ", shared), text.find("objective.p = 0.5\n", shared));
+  // T-RRT's auto objective is the work objective, which has no p: an error, not a silent no-op.
+  std::ofstream(config_, std::ios::app) << "trrt.pliant.p = 0.3\n";  // line 17: TRRT_short
+  const Outcome bad = Bench("--out " + (dir_ / "bad.log").string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("tiny.cfg:17: [planner] trrt.pliant.p = '0.3': p weighs the weighted objective, but this "
+                         "config uses the work objective"),
+            std::string::npos)
+      << bad.out;
 }
 
 GTEST_TEST_F(PliantBench, OneRunRepeatsAloneWithItsSeed) {

@@ -77,6 +77,22 @@ GTEST_TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
   EXPECT_GT(j["memory_bytes"]["total"].get<std::int64_t>(), 0);
 }
 
+// An unmodified OMPL.app problem (mesh world, [benchmark] section, no [pliant.grid]) reads as
+// `plan` reads it: the grid comes from the meshes, no padding, every material rigid.
+GTEST_TEST(PliantCli, InfoReadsUnmodifiedOmplAppProblems) {
+  const std::filesystem::path easy = std::filesystem::path(PLIANT_SHARED_DATA_DIR) / "omplapp" / "3D" / "Easy.cfg";
+  if (!std::filesystem::exists(easy)) GTEST_SKIP() << "OMPL.app data not found at " << easy;
+  const CliRun run = RunPliant("info " + easy.string() + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["grid"]["padding"], 0.0);
+  EXPECT_EQ(j["grid"]["out_of_bounds"], "free");  // the problem volume bounds the states
+  EXPECT_GT(j["grid"]["cells"].get<std::int64_t>(), 0);
+  EXPECT_GT(j["body"]["points"].get<int>(), 0);
+  EXPECT_TRUE(j["start"]["feasible"].get<bool>());
+  EXPECT_TRUE(j["goal"]["feasible"].get<bool>());
+}
+
 GTEST_TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
   struct Case {
     std::string args, expected;

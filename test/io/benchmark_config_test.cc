@@ -118,6 +118,22 @@ GTEST_TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
   EXPECT_TRUE(a.context.empty());
 }
 
+GTEST_TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
+  const BenchmarkConfig c = Parse(Config("trrt.pliant.p = 0\n"            // 30: the trrt of line 29
+                                         "rrtstar =\n"                    // 31
+                                         "rrtstar.name = RRTstar_p0.1\n"  // 32
+                                         "rrtstar.pliant.p = 0.1\n"       // 33
+                                         "rrtstar =\n"),                  // 34: no pliant.p
+                                  {"planner:trrt.pliant.p=1"});           // an override replaces line 30
+  ASSERT_EQ(c.planners.size(), 3u);
+  EXPECT_EQ(c.planners[0].p, 1.0);
+  EXPECT_EQ(c.planners[1].p, 0.1);
+  EXPECT_EQ(c.planners[1].p_line, 33);
+  EXPECT_TRUE(c.planners[1].params.empty());  // not an OMPL parameter
+  EXPECT_FALSE(c.planners[2].p.has_value());  // [benchmark] pliant.p (0.5) applies
+  EXPECT_EQ(c.benchmark.p, 0.5);
+}
+
 GTEST_TEST(BenchmarkConfig, ProblemKeyBeforeAnyPlannerGoesToTheNextOne) {
   std::string text = Config();
   text.replace(text.find("trrt =\n"), 7, "problem.objective.threshold = 3\ntrrt =\n");
@@ -235,6 +251,27 @@ GTEST_TEST(BenchmarkConfigErrors, MalformedPlannerLines) {
               Parse(Config("problem.longest_valid_segment_fraction = 2\n"));
             }).find("[planner] problem.longest_valid_segment_fraction = '2': must be in (0, 1]"),
             std::string::npos);
+}
+
+GTEST_TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"trrt.pliant.p = 1.5\n", "bench.cfg:30: [planner] trrt.pliant.p = '1.5': the Pareto weight p must be in [0, 1]"},
+      {"trrt.pliant.p = -0.1\n",
+       "bench.cfg:30: [planner] trrt.pliant.p = '-0.1': the Pareto weight p must be in [0, 1]"},
+      {"trrt.pliant.p = nan\n", "bench.cfg:30: [planner] trrt.pliant.p = 'nan': NaN is not allowed"},
+      {"trrt.pliant.p = high\n", "bench.cfg:30: [planner] trrt.pliant.p = 'high': expected a number"},
+      {"trrt.pliant.p =\n", "bench.cfg:30: [planner] trrt.pliant.p = ''"},
+      {"trrt.pliant.p = 0.2\ntrrt.pliant.p = 0.3\n",
+       "bench.cfg:31: [planner] trrt.pliant.p = '0.3': pliant.p set twice for this planner config (first at line 30)"},
+      {"trrt.pliant.variant = swept\n",
+       "bench.cfg:30: [planner] trrt.pliant.variant = 'swept': unknown per-planner pliant key 'pliant.variant' "
+       "(known: pliant.p)"},
+      {"fancyrrt.pliant.p = 0.2\n", "bench.cfg:30: [planner] fancyrrt.pliant.p = '0.2': unknown planner 'fancyrrt'"},
+  };
+  for (const auto& [lines, message] : cases) {
+    const std::string m = ErrorOf([&] { Parse(Config(lines)); });
+    EXPECT_NE(m.find(message), std::string::npos) << lines << " -> " << m;
+  }
 }
 
 GTEST_TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {

@@ -23,3 +23,10 @@ pliant_add_test(ompl_bridge_joint_space_test joint_space_test.cc LIBS pliant::om
 
 # The Panda soft-reach robot scenario (shared data; skips when absent).
 pliant_add_test(ompl_bridge_robot_problem_test robot_problem_test.cc LIBS pliant::ompl)
+
+# The deformable OMPL.app Easy variant: paths trade deformation for length as p falls (shared
+# data; skips when absent).
+pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS pliant::ompl pliant::io)
+
+# Exact rigid checks of articulated robots (self-collision, rigid shapes) through the checker.
+pliant_add_test(ompl_bridge_articulated_validity_checker_test articulated_validity_checker_test.cc LIBS pliant::ompl)

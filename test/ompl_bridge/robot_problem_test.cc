@@ -2,13 +2,16 @@
 /// @file
 /// The Panda soft-reach robot scenario through the articulated OMPL seams: the goal has
 /// positive deformation cost (no deformation-free path exists), the lever-arm bound of the
-/// motion validator holds, and stock RRTConnect and T-RRT solve it with re-validated paths.
+/// motion validator holds, the exact self-collision and table checks accept the start and goal
+/// and reject a folded arm, and stock RRTConnect and T-RRT solve it with re-validated paths.
 /// Needs the shared example-robot-data (PLIANT_SHARED_DATA_DIR); skips when absent.
 #include <pliant/ompl_bridge/robot_problem.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/PlannerData.h>
@@ -37,10 +40,13 @@ class PandaSoftReach : public ::testing::Test {
     ompl::RNG::setSeed(7);
     scenario_ = io::LoadRobotScenario(kScenario, {"pliant.robot:data_dir=" + kSharedData});
   }
-  RobotProblem Make(const std::string& planner) const {
+  RobotProblem Make(const std::string& planner, const std::vector<std::string>& overrides = {}) const {
     ProblemOptions options;
     options.planner_name = planner;
-    return MakeRobotProblem(scenario_, options);
+    if (overrides.empty()) return MakeRobotProblem(scenario_, options);
+    std::vector<std::string> all{"pliant.robot:data_dir=" + kSharedData};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    return MakeRobotProblem(io::LoadRobotScenario(kScenario, all), options);
   }
   double Cost(const RobotProblem& p, const Eigen::VectorXd& q) const {
     model::KinematicData data(*p.tree);
@@ -62,6 +68,53 @@ TEST_F(PandaSoftReach, StartIsFreeAndTheGoalDeformsTheSoftBlock) {
   int links_with_points = 0;
   for (int l = 0; l < p.tree->num_links(); ++l) links_with_points += p.model->link_model(l) != nullptr;
   EXPECT_EQ(links_with_points, 11);
+}
+
+std::vector<std::string> CollidingPairs(const RobotProblem& p, const Eigen::VectorXd& q) {
+  model::KinematicData data(*p.tree);
+  model::ForwardKinematics(*p.tree, q, &data);
+  std::vector<std::string> pairs;
+  for (const collision::LinkCollision& c : p.rigid->FindCollisions(data.X_WL))
+    pairs.push_back(c.link_name + "-" + c.other_name);
+  return pairs;
+}
+
+TEST_F(PandaSoftReach, StartAndGoalAreFreeOfExactSelfAndTableCollisions) {
+  const RobotProblem p = Make("rrtconnect");
+  ASSERT_NE(p.rigid, nullptr);
+  EXPECT_EQ(p.rigid->num_environment_triangles(), 12u);  // the rigid table; the foam stays in the grid
+  EXPECT_EQ(p.rigid->geometry_links().size(), 11u);
+  const int left = p.tree->LinkIndex("panda_leftfinger"), right = p.tree->LinkIndex("panda_rightfinger");
+  const int link7 = p.tree->LinkIndex("panda_link7"), hand = p.tree->LinkIndex("panda_hand");
+  for (const auto& [a, b] : p.rigid->self_pairs()) {
+    EXPECT_FALSE(a == left && b == right) << "the fingers are in self_collision.ignore";
+    EXPECT_FALSE(a == link7 && b == hand) << "welded by fixed joints";
+  }
+  EXPECT_TRUE(CollidingPairs(p, scenario_.start_q).empty());
+  EXPECT_TRUE(CollidingPairs(p, scenario_.goal_q).empty());
+  // Closed fingers touch each other: only the pair list keeps that valid.
+  Eigen::VectorXd closed = scenario_.start_q;
+  closed[7] = 0.0;
+  EXPECT_TRUE(CollidingPairs(p, closed).empty());
+  EXPECT_EQ(CollidingPairs(Make("rrtconnect", {"pliant.robot:self_collision.ignore=panda_link0 panda_link1"}), closed),
+            (std::vector<std::string>{"panda_leftfinger-panda_rightfinger"}));
+}
+
+TEST_F(PandaSoftReach, AFoldedArmSelfCollides) {
+  const RobotProblem p = Make("rrtconnect");
+  Eigen::VectorXd folded(8);
+  folded << 0, 0, 0, -3.0, 0, 0.5, 0.785, 0.02;  // elbow folded fully: the hand comes back onto link1/link2
+  const std::vector<std::string> pairs = CollidingPairs(p, folded);
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), "panda_link1-panda_link7"), pairs.end());
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), "panda_link2-panda_hand"), pairs.end());
+  ob::ScopedState<> s(p.setup->getStateSpace());
+  p.cost->map().FromConfiguration(folded, s.get());
+  EXPECT_TRUE(p.setup->getSpaceInformation()->satisfiesBounds(s.get()));
+  EXPECT_FALSE(p.setup->getSpaceInformation()->isValid(s.get()));
+  // The zero pose (q4 = 0 is outside its limits): the hand and link7 touch link5 at q6 = 0; kept
+  // checked on purpose (panda_soft_reach.cfg says why).
+  EXPECT_EQ(CollidingPairs(p, Eigen::VectorXd::Zero(8)),
+            (std::vector<std::string>{"panda_link5-panda_link7", "panda_link5-panda_hand"}));
 }
 
 TEST_F(PandaSoftReach, LeverArmBoundHoldsOnRandomShortMotions) {

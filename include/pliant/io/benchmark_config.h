@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -54,6 +55,10 @@ struct BenchmarkPlanner {
   /// `problem.<key>` lines that apply to this config (OMPL SpaceInformation keys,
   /// `objective.threshold`), in file order.
   std::vector<BenchmarkSetting> context;
+  /// `<planner>.pliant.p`: this config's Pareto weight of the weighted objective, in [0, 1]
+  /// (replaces `[benchmark] pliant.p` for this config only); nullopt if not given.
+  std::optional<double> p;
+  int p_line = 0;    ///< Line of `<planner>.pliant.p` (0 if not given or from an override).
   std::string file;  ///< File of the line that created the config.
   int line = 0;      ///< That line.
 };

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,6 +28,16 @@ struct RobotLinkMaterial {
   deform::DeformationVoxel voxel = deform::DeformationVoxel::Rigid(1.0f);  ///< Its points' material.
 };
 
+/// How a robot scenario judges its rigid environment shapes (`rigid_environment`).
+enum class RigidEnvironment {
+  /// Rigid (D = 0) boxes and cylinders become triangles (BuildRigidEnvironmentMesh), checked
+  /// exactly against the rigid links' collision meshes, and stay out of the voxel grid; soft
+  /// shapes stay in the grid. The default.
+  kExact,
+  /// Every shape is rasterized into the voxel grid and judged by Eq. 3.1 on link points.
+  kVoxel,
+};
+
 /// `[pliant.robot]`: the arm.
 struct RobotSection {
   std::string urdf;                        ///< Absolute URDF path (resolved against data_dir).
@@ -33,6 +45,15 @@ struct RobotSection {
   double resolution = 0.0;                 ///< Mesh sampling lattice spacing, metres.
   deform::DeformationVoxel material = deform::DeformationVoxel::Rigid(1.0f);  ///< Default link material.
   std::vector<RobotLinkMaterial> link_materials;                              ///< Overrides by link name.
+  /// `self_collision`: check rigid link pairs against each other exactly (default on).
+  bool self_collision = true;
+  /// `self_collision.ignore = A B, C D`: link pairs never checked (names checked against the
+  /// tree by LoadScenarioRobot).
+  std::vector<std::pair<std::string, std::string>> self_collision_ignore;
+  /// The `self_collision.ignore` entry, kept for errors that name its file:line.
+  std::optional<IniEntry> self_collision_ignore_entry;
+  /// `rigid_environment = exact | voxel` (default exact).
+  RigidEnvironment rigid_environment = RigidEnvironment::kExact;
 };
 
 /// A whole robot scenario.
@@ -59,7 +80,8 @@ bool IsRobotScenario(const std::string& path);
 RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The robot's tree (io::LoadRobot with the scenario's package paths). Checks that start.q and
-/// goal.q have the tree's number of coordinates. @throws ConfigError / FileError.
+/// goal.q have the tree's number of coordinates and that every `self_collision.ignore` link
+/// exists. @throws ConfigError (file:line, key and value) / FileError.
 model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario);
 
 /// Per-link point bodies: every mesh collision geometry of a link sampled with
@@ -67,5 +89,23 @@ model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario);
 /// geometry with deform::PointBody::FromShapes, merged per link, in the link's material.
 /// @throws std::invalid_argument / FileError for unreadable meshes or an unknown link name.
 model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree);
+
+/// Rigid collision meshes of the links, one per link in its frame: every mesh collision file
+/// (io::LoadTriangleMesh, scaled and posed by X_LG) and every box/cylinder/sphere
+/// (model::MakeGeometryMesh), merged per link. Links whose material (`material`,
+/// `material.LINK`) is deformable (D > 0) get an empty mesh: the grid judges them.
+/// @throws FileError for unreadable meshes, std::invalid_argument for an unknown link name.
+std::vector<model::TriangleMesh> LoadLinkCollisionMeshes(const RobotScenario& scenario,
+                                                         const model::KinematicTree& tree);
+
+/// The environment grid the cost model sees: io::BuildEnvironment of every shape under
+/// RigidEnvironment::kVoxel; under kExact the rigid (D = 0) shapes are left out (they are in
+/// BuildRigidEnvironmentMesh). @throws ConfigError as BuildEnvironment.
+std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildRobotEnvironment(const RobotScenario& scenario);
+
+/// World-frame triangles of the rigid environment shapes under RigidEnvironment::kExact
+/// (model::MakeShapeMesh, grown by the grid's padding like the rasterized shapes); empty under
+/// kVoxel or without rigid shapes.
+model::TriangleMesh BuildRigidEnvironmentMesh(const RobotScenario& scenario);
 
 }  // namespace pliant::io

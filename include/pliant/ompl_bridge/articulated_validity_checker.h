@@ -2,7 +2,8 @@
 /// @file
 /// OMPL seams for an articulated robot over the deformation cost model (Phillips-Grafflin
 /// 2017, §3.2.2: the arm's state cost is Σ over all link points of Eq. 3.1): the state cost
-/// c(q), the validity checker (joint limits + deformation feasibility) and the motion
+/// c(q), the validity checker (joint limits + exact rigid collisions + deformation
+/// feasibility) and the motion
 /// validator that checks a joint-space motion at the grid resolution.
 #pragma once
 
@@ -14,6 +15,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include <pliant/collision/articulated_collision_checker.h>
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/model/articulated_cost_model.h>
 #include <pliant/ompl_bridge/internal/sub_state_costs.h>
@@ -105,22 +107,32 @@ bool ArticulatedMotionSampler::VisitSubStates(const ompl::base::State* a, const 
 }
 
 /// Valid iff the state is within the joint limits (si->satisfiesBounds: the space's bounds are
-/// the limits) and the arm is deformation-feasible (no rigid–rigid pair, no point outside the
-/// grid under kInfeasible). Thread safe.
+/// the limits), no exact rigid collision occurs (collision::ArticulatedCollisionChecker:
+/// checked link pairs and links against the rigid environment mesh, if a checker is given),
+/// and the arm is deformation-feasible on the grid (no rigid–rigid point pair, no point
+/// outside the grid under kInfeasible). Forward kinematics runs once per state. Thread safe.
 class ArticulatedValidityChecker final : public ompl::base::StateValidityChecker {
  public:
-  /// @throws std::invalid_argument for a null si or model, or an incompatible space.
+  /// Joint limits and deformation feasibility only. @throws std::invalid_argument for a null
+  /// si or model, or an incompatible space.
   ArticulatedValidityChecker(const ompl::base::SpaceInformationPtr& si, ArticulatedStateCost cost);
+  /// Also the exact rigid check of `rigid` (null: none). @throws std::invalid_argument as
+  /// above, or if `rigid` was built for a tree with another number of links.
+  ArticulatedValidityChecker(const ompl::base::SpaceInformationPtr& si, ArticulatedStateCost cost,
+                             std::shared_ptr<const collision::ArticulatedCollisionChecker> rigid);
 
   using StateValidityChecker::isValid;
-  /// Joint limits and feasibility.
+  /// Joint limits, the exact rigid check, then deformation feasibility.
   bool isValid(const ompl::base::State* state) const override;
 
   /// The state cost.
   const ArticulatedStateCost& cost() const { return cost_; }
+  /// The exact rigid checker, or nullptr.
+  const collision::ArticulatedCollisionChecker* rigid() const { return rigid_.get(); }
 
  private:
   ArticulatedStateCost cost_;
+  std::shared_ptr<const collision::ArticulatedCollisionChecker> rigid_;
 };
 
 /// Checks every sub-state of ArticulatedMotionSampler with si->isValid (OMPL's contract: s1

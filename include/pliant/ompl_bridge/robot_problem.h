@@ -24,15 +24,23 @@ struct RobotProblem {
   std::shared_ptr<const model::KinematicTree> tree;          ///< The arm.
   std::shared_ptr<const model::ArticulatedCostModel> model;  ///< Environment + per-link bodies.
   std::shared_ptr<const ArticulatedStateCost> cost;          ///< c(q) of OMPL states.
+  /// Exact rigid checks (self-collision, rigid environment shapes), or nullptr when the
+  /// scenario asks for none (self_collision off and no rigid shape under rigid_environment = exact).
+  std::shared_ptr<const collision::ArticulatedCollisionChecker> rigid;
   std::shared_ptr<ompl::geometric::SimpleSetup> setup;       ///< Space, checker, validator, objective, start, goal.
   ObjectiveKind objective = ObjectiveKind::kWeighted;        ///< The objective installed.
 };
 
 /// Loads the robot and its bodies, rasterizes the environment and builds the problem.
+/// Under `rigid_environment = exact` the rigid shapes are meshed (io::BuildRigidEnvironmentMesh)
+/// and left out of the grid; the rigid links' collision meshes (io::LoadLinkCollisionMeshes)
+/// are checked against them and, with `self_collision`, against each other, by the
+/// ArticulatedValidityChecker (options.rigid_check is for mesh scenarios and not used here).
 /// options.objective is resolved against options.planner_name (ResolveObjective); kWeighted
 /// uses ArticulatedWeightedObjective (per-state deformation; options.variant is not used).
 /// @throws std::invalid_argument / io::ConfigError / io::FileError for unusable scenarios,
-///         including a start or goal outside the joint limits or deformation-infeasible.
+///         including a start or goal outside the joint limits, in exact rigid collision (the
+///         message names the pair) or deformation-infeasible.
 RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOptions& options);
 
 /// A joint-space path measured by pliant's kernel.
@@ -41,7 +49,7 @@ struct RobotPathReport {
   double length = 0.0;                          ///< Joint-space length.
   double deformation_cost = 0.0;                ///< Σ c over the samples after the first (per state).
   double max_state_cost = 0.0;                  ///< Largest sample cost.
-  bool feasible = true;                         ///< Every sample valid (joint limits and feasibility).
+  bool feasible = true;                         ///< Every sample valid (limits, rigid check, feasibility).
   std::vector<Eigen::VectorXd> configurations;  ///< The samples (motion-validator resolution).
 };
 

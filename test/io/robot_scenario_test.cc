@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Robot scenario keys for exact rigid checks: `self_collision`, `self_collision.ignore`,
+/// `rigid_environment`, with their defaults, the grid/mesh split of the environment, the link
+/// collision meshes, and bad inputs reported as ConfigError with file:line, key and value.
+#include <pliant/io/robot_scenario.h>
+
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "pliant_test/test_data.h"
+#include "support/config_error_message.h"
+
+namespace pliant::io {
+namespace {
+
+using test::ConfigErrorOf;
+
+const std::string kUrdf = std::string(PLIANT_TEST_FIXTURE_DIR) + "/urdf/folding_arm.urdf";
+
+// A folding-arm scenario; `robot` is appended to [pliant.robot] (line 7 on), `shapes` to the end.
+std::string Write(const std::string& name, const std::string& robot, const std::string& shapes = "") {
+  const std::string path = ::testing::TempDir() + "/" + name + ".cfg";
+  std::ofstream(path) << "[problem]\n"
+                         "start.q = 0 0 0 0\n"
+                         "goal.q = 0 1 0 0\n"
+                         "[pliant.robot]\n"
+                         "urdf = " << kUrdf << "\n"
+                         "resolution = 0.02\n"
+                      << robot
+                      << "[pliant.grid]\n"
+                         "resolution = 0.02\n"
+                         "origin = -1 -1 -0.04\n"
+                         "dims = 100 100 10\n"
+                         "[pliant.material.wall]\n"
+                         "deformability = 0\n"
+                         "sensitivity = 1\n"
+                         "[pliant.material.foam]\n"
+                         "deformability = 0.5\n"
+                         "sensitivity = 1\n"
+                         "[pliant.box.wall]\n"
+                         "center = 0 0.5 0.08\n"
+                         "size = 0.1 0.1 0.1\n"
+                         "material = wall\n"
+                         "[pliant.box.foam]\n"
+                         "center = 0 -0.5 0.08\n"
+                         "size = 0.1 0.1 0.1\n"
+                         "material = foam\n"
+                      << shapes;
+  return path;
+}
+
+int CountCells(const grid::VoxelGrid<deform::DeformationVoxel>& grid, bool rigid) {
+  int n = 0;
+  for (std::int64_t i = 0; i < grid.num_cells(); ++i)
+    n += grid[i] != deform::DeformationVoxel::Empty() && (grid[i].deformability == 0.0f) == rigid;
+  return n;
+}
+
+TEST(RobotScenario, ExactRigidChecksAreTheDefault) {
+  const RobotScenario s = LoadRobotScenario(Write("defaults", ""));
+  EXPECT_TRUE(s.robot.self_collision);
+  EXPECT_TRUE(s.robot.self_collision_ignore.empty());
+  EXPECT_EQ(s.robot.rigid_environment, RigidEnvironment::kExact);
+  // The rigid wall is a mesh (12 triangles), not grid cells; the foam stays in the grid.
+  EXPECT_EQ(BuildRigidEnvironmentMesh(s).num_triangles(), 12u);
+  const auto grid = BuildRobotEnvironment(s);
+  EXPECT_EQ(CountCells(*grid, true), 0);
+  EXPECT_GT(CountCells(*grid, false), 0);
+  // Under voxel mode the same foam cells, plus the wall's.
+  const auto all = BuildRobotEnvironment(LoadRobotScenario(Write("defaults", ""), {"pliant.robot:rigid_environment=voxel"}));
+  EXPECT_GT(CountCells(*all, true), 0);
+  EXPECT_EQ(CountCells(*all, false), CountCells(*grid, false));
+}
+
+TEST(RobotScenario, ReadsThePairListAndVoxelMode) {
+  const RobotScenario s = LoadRobotScenario(
+      Write("keys", "self_collision = off\nself_collision.ignore = l1 l3,base  tool\nrigid_environment = voxel\n"));
+  EXPECT_FALSE(s.robot.self_collision);
+  using Pair = std::pair<std::string, std::string>;
+  EXPECT_EQ(s.robot.self_collision_ignore, (std::vector<Pair>{{"l1", "l3"}, {"base", "tool"}}));
+  EXPECT_EQ(s.robot.rigid_environment, RigidEnvironment::kVoxel);
+  EXPECT_EQ(BuildRigidEnvironmentMesh(s).num_triangles(), 0u);
+  EXPECT_NO_THROW(LoadScenarioRobot(s));
+}
+
+TEST(RobotScenario, LinkCollisionMeshesSkipDeformableLinks) {
+  const RobotScenario s = LoadRobotScenario(Write("soft_link", "rigid_environment = voxel\nmaterial.l2 = 0.5 1\n"));
+  const model::KinematicTree tree = LoadScenarioRobot(s);
+  const std::vector<model::TriangleMesh> meshes = LoadLinkCollisionMeshes(s, tree);
+  ASSERT_EQ(meshes.size(), 7u);
+  std::vector<std::size_t> triangles;
+  for (const model::TriangleMesh& m : meshes) triangles.push_back(m.num_triangles());
+  // base, l1, (l2 soft), (wrist), l3, (flange), tool: one box each.
+  EXPECT_EQ(triangles, (std::vector<std::size_t>{12, 12, 0, 0, 12, 0, 12}));
+}
+
+TEST(RobotScenario, RejectsBadSelfCollisionKeys) {
+  const std::string bad = Write("bad_bool", "self_collision = maybe\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(bad); }).find(bad + ":7: [pliant.robot] self_collision = 'maybe'"),
+            std::string::npos);
+  const std::string one = Write("one_name", "self_collision.ignore = l1 l3, tool\n");
+  EXPECT_EQ(ConfigErrorOf([&] { LoadRobotScenario(one); }),
+            one + ":7: [pliant.robot] self_collision.ignore = 'l1 l3, tool': pair 2 ' tool' must be two link names "
+                  "(pairs separated by commas)");
+  const std::string three = Write("three_names", "self_collision.ignore = l1 l2 l3\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(three); }).find("pair 1 'l1 l2 l3' must be two link names"),
+            std::string::npos);
+  const std::string twice = Write("twice", "self_collision.ignore = base tool, l2 l2\n");
+  EXPECT_EQ(ConfigErrorOf([&] { LoadRobotScenario(twice); }),
+            twice + ":7: [pliant.robot] self_collision.ignore = 'base tool, l2 l2': pair 2 names link 'l2' twice");
+  const std::string trailing = Write("trailing", "self_collision.ignore = base tool,\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(trailing); }).find("expected link pairs 'A B, C D'"), std::string::npos);
+  const std::string empty = Write("empty_item", "self_collision.ignore = base tool,, l1 l3\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(empty); }).find("pair 2 '' must be two link names"), std::string::npos);
+  const std::string mode = Write("mode", "rigid_environment = fast\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(mode); }).find(mode + ":7: [pliant.robot] rigid_environment = 'fast'"),
+            std::string::npos);
+}
+
+TEST(RobotScenario, UnknownLinkInThePairListNamesFileLineKeyAndValue) {
+  const std::string path = Write("unknown_link", "self_collision.ignore = l1 l3, base gripper\n");
+  const RobotScenario s = LoadRobotScenario(path);  // names are checked against the URDF's links
+  EXPECT_EQ(ConfigErrorOf([&] { LoadScenarioRobot(s); }),
+            path + ":7: [pliant.robot] self_collision.ignore = 'l1 l3, base gripper': robot 'folding_arm' has no "
+                   "link 'gripper' (links: base, l1, l2, wrist, l3, flange, tool)");
+}
+
+TEST(RobotScenario, ExactModeRejectsCarvedRigidShapesAndDeformableLinks) {
+  const std::string carve = Write("carve", "", "[pliant.box.hole]\ncenter = 0 0.5 0.08\nsize = 0.02 0.02 0.2\nmaterial = empty\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(carve); })
+                .find(carve + ":25: [pliant.box.hole] carves rigid shape 'wall', which [pliant.robot] "
+                              "rigid_environment = exact checks as a solid mesh"),
+            std::string::npos);
+  EXPECT_NO_THROW(LoadRobotScenario(carve, {"pliant.robot:rigid_environment=voxel"}));
+  const std::string soft = Write("soft_exact", "material.l2 = 0.5 1\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(soft); })
+                .find(soft + ":7: [pliant.robot] material.l2 = '0.5 1': a deformable link is judged by the voxel grid"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace pliant::io
