@@ -10,25 +10,13 @@
 
 #include <pliant/core/error.h>
 
+#include "fcl_bvh.h"
+
 namespace pliant::collision {
 namespace {
 
-using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
-
-std::shared_ptr<const Bvh> MakeBvh(const model::TriangleMesh& mesh) {
-  auto bvh = std::make_shared<Bvh>();
-  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
-                           static_cast<std::size_t>(t[2]));
-  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-  bvh->addSubModel(vertices, triangles);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
-}
+using internal::Bvh;
+using internal::MakeBvh;
 
 bool Touch(const Bvh& a, const Eigen::Isometry3d& X_WA, const Bvh& b, const Eigen::Isometry3d& X_WB) {
   const fcl::CollisionRequestd request(1, false);

@@ -10,27 +10,11 @@
 
 #include <pliant/core/error.h>
 
+#include "fcl_bvh.h"
+
 namespace pliant::collision {
-namespace {
-
-using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
-
-std::shared_ptr<const Bvh> MakeBvh(const model::TriangleMesh& mesh) {
-  auto bvh = std::make_shared<Bvh>();
-  std::vector<fcl::Vector3d> vertices(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
-                           static_cast<std::size_t>(t[2]));
-  bvh->beginModel(static_cast<int>(triangles.size()), static_cast<int>(vertices.size()));
-  bvh->addSubModel(vertices, triangles);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
-}
-
-}  // namespace
+using internal::Bvh;
+using internal::MakeBvh;
 
 struct MeshCollisionChecker::Impl {
   std::shared_ptr<const Bvh> robot;        // body frame
