@@ -297,48 +297,55 @@ TEST(DeformationCostModel, EvaluateStateMatchesReferenceOnThesisScenes) {
   }
 }
 
-// The kernel gathers (D, S) through a 16-bit palette of the grid's distinct pairs, and from the
-// voxels when there are more than 65 536 of them. Both sides of that limit, on both the AVX2 and
-// the 4-lane paths, must match the reference: 42 × 42 × 40 = 70 560 cells, a soft block whose
-// cells carry distinct − 1 different sensitivities (the highest palette indices are exercised).
-TEST(DeformationCostModel, PaletteAndVoxelGathersMatchTheReference) {
-  for (const int distinct : {65536, 65537}) {
-    const GridGeometry g(Eigen::Isometry3d::Identity(), 0.01, {42, 42, 40});
-    auto env = std::make_shared<Grid>(g, DeformationVoxel::Empty());
-    int next = 0;
-    for (std::int64_t i = 0; i < g.num_cells(); ++i) {
-      const GridIndex c = g.IndexOf(i);
-      if (c.x() < 2) continue;  // a free slab keeps the broad phase busy
-      const int k = next < distinct - 2 ? next++ : distinct - 2;  // distinct − 1 pairs + empty space
-      (*env)[i] = DeformationVoxel{0.75f, 0.5f + static_cast<float>(k) * 0x1p-14f, 1u};
+// The broad phase reads the SDF as one byte per cell: floor(2·SDF/res) clamped to [0, 255],
+// never more than the SDF (so a skip it allows is exact), 0 in material. A 300-cell-long grid
+// with material at one end exercises the clamp; EvaluateState must still match the reference
+// far from the material (clamped cells allow skips) and next to it.
+TEST(DeformationCostModel, BroadPhaseClearanceIsALowerBoundOfTheSdfInHalfCells) {
+  const GridGeometry g(Eigen::Isometry3d::Identity(), 0.01, {300, 8, 8});
+  auto env = std::make_shared<Grid>(g, DeformationVoxel::Empty());
+  for (std::int64_t i = 0; i < g.num_cells(); ++i)
+    if (g.IndexOf(i).x() < 4) (*env)[i] = DeformationVoxel{0.5f, 1.0f, 1u};
+  const grid::SignedDistanceField sdf =
+      grid::BuildSignedDistanceField(*env, [](const DeformationVoxel& v) { return v.is_material(); });
+  const std::vector<std::uint8_t> clearance = internal::BuildClearanceField(sdf);
+  ASSERT_EQ(clearance.size(), static_cast<std::size_t>(g.num_cells()));
+  int clamped = 0;
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    const double d = sdf.distances().data()[i];
+    const int c = clearance[static_cast<std::size_t>(i)];
+    if ((*env)[i].is_material()) {
+      ASSERT_EQ(c, 0) << i;
+      continue;
     }
-    ASSERT_EQ(next, distinct - 2);
-    EXPECT_EQ(internal::BuildCompactEnvironment(*env, grid::BuildSignedDistanceField(*env, [](const DeformationVoxel& v) {
-                                                  return v.is_material();
-                                                })).has_palette(),
-              distinct <= 65536);
-    MaterialShape cube;
-    cube.size = Eigen::Vector3d::Constant(0.06);
-    cube.material = DeformationVoxel{0.5f, 1.0f, 0u};
-    const auto body = std::make_shared<PointBody>(PointBody::FromShapes({cube}, 0.01));
-    const DeformationCostModel model(env, body);
-    core::Rng rng(77);
-    int compared = 0, paying = 0;
-    while (compared < 300) {
-      const Eigen::Isometry3d X =
-          test::RandomPose(&rng, Eigen::Vector3d(0.0, 0.05, 0.0), Eigen::Vector3d(0.2, 0.37, 0.4));
-      const ReferenceCost expected = Reference(*env, *body, OutOfBoundsPolicy::kInfeasible, X);
-      if (expected.ambiguous) continue;
-      for (const bool avx2 : {true, false}) {
-        const StateCost actual = internal::EvaluateStateKernel(model, X, avx2);
-        ASSERT_EQ(actual.feasible, expected.feasible) << distinct << " avx2 " << avx2;
-        ASSERT_NEAR(actual.cost, expected.cost, 1e-4 * std::max(1.0, expected.cost)) << distinct << " avx2 " << avx2;
-      }
-      ++compared;
-      paying += expected.feasible && expected.cost > 0.0 ? 1 : 0;
+    ASSERT_LE(0.5 * c * g.resolution(), d + 1e-12) << i;
+    if (c < 255) {
+      ASSERT_GT(0.5 * (c + 1) * g.resolution(), d - 1e-9) << i;  // floor, not lower
+    } else {
+      ++clamped;
     }
-    EXPECT_GT(paying, 50) << distinct;
   }
+  EXPECT_GT(clamped, 0);
+  MaterialShape cube;
+  cube.size = Eigen::Vector3d::Constant(0.04);
+  cube.material = DeformationVoxel{0.5f, 1.0f, 0u};
+  const auto body = std::make_shared<PointBody>(PointBody::FromShapes({cube}, 0.01));
+  const DeformationCostModel model(env, body, {OutOfBoundsPolicy::kFree, {}, 1.0});
+  core::Rng rng(5);
+  int compared = 0, paying = 0;
+  for (int k = 0; k < 2000 && compared < 400; ++k) {
+    const Eigen::Isometry3d X =
+        test::RandomPose(&rng, Eigen::Vector3d(0.0, 0.035, 0.035), Eigen::Vector3d(2.9, 0.045, 0.045));
+    const ReferenceCost expected = Reference(*env, *body, OutOfBoundsPolicy::kFree, X);
+    if (expected.ambiguous) continue;
+    const StateCost actual = model.EvaluateState(X);
+    ASSERT_EQ(actual.feasible, expected.feasible);
+    ASSERT_NEAR(actual.cost, expected.cost, 1e-4 * std::max(1.0, expected.cost));
+    ++compared;
+    paying += expected.cost > 0.0 ? 1 : 0;
+  }
+  EXPECT_EQ(compared, 400);
+  EXPECT_GT(paying, 5);
 }
 
 // ICRA 2014 regression: options 1–3 of the triple wall give identical costs (0.5 per voxel);

@@ -122,8 +122,7 @@ inline DeformationCostModel::DeformationCostModel(std::shared_ptr<const grid::Vo
       sdf_(std::make_shared<const grid::SignedDistanceField>(
           internal::ValidateAndBuildSdf(environment_.get(), body_.get(), params))),
       body_tree_(std::make_shared<const internal::BodySphereTree>(internal::BuildBodySphereTree(*body_))),
-      compact_(std::make_shared<const internal::CompactEnvironment>(
-          internal::BuildCompactEnvironment(*environment_, *sdf_))) {}
+      clearance_(std::make_shared<const std::vector<std::uint8_t>>(internal::BuildClearanceField(*sdf_))) {}
 
 inline DeformationCostModel DeformationCostModel::WithBody(std::shared_ptr<const PointBody> body) const {
   PLIANT_THROW_UNLESS(body != nullptr, "DeformationCostModel::WithBody: body is null");
@@ -149,10 +148,7 @@ inline bool EvaluatePointRun(const StateKernelInput& all, int begin, int end, bo
   else
 #endif
 #if PLIANT_DEFORM_VECTOR_KERNEL
-    if (in.material)
-      VectorStateKernel<Float4, Int4>(in, ScalarPaletteGather{in.material, in.palette_d, in.palette_s}, &sums);
-    else
-      VectorStateKernel<Float4, Int4>(in, ScalarGather{in.env}, &sums);
+    VectorStateKernel<Float4, Int4>(in, ScalarGather{}, &sums);
 #endif
   (void)allow_avx2;
   ScalarStateKernel(in, &sums);  // the last n mod lanes points (all of them without SIMD)
@@ -166,8 +162,8 @@ inline bool EvaluatePointRun(const StateKernelInput& all, int begin, int end, bo
 /// both paths against the same baseline).
 ///
 /// Broad phase: a node of the body's sphere tree (centre c, radius r) is skipped when its
-/// sphere lies inside the grid and the distance field at the cell holding c (read from
-/// CompactEnvironment, rounded down to half cells, so never larger than the SDF) exceeds
+/// sphere lies inside the grid and the distance field at the cell holding c (read from the
+/// byte-per-cell clearance field, rounded down to half cells, so never larger than the SDF) exceeds
 /// r + √3·res: every point of the node is within r of c, a point's cell centre within
 /// (√3/2)·res of the point, and c's cell centre within (√3/2)·res of c, so no point can share
 /// a cell with material (non-material cells cost 0 and are feasible, Eq. 3.1). Skipping is
@@ -180,15 +176,10 @@ inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Ei
     return result;
   }
   const BodySphereTree& tree = *model.body_tree_;
-  const CompactEnvironment& compact = *model.compact_;
   const grid::GridGeometry& g = model.environment().geometry();
   const CellTransform cells(g, X_WB);
-  const bool palette = compact.has_palette();
   const StateKernelInput in{cells,
                             model.environment().data(),
-                            palette ? compact.material.data() : nullptr,
-                            palette ? compact.palette_d.data() : nullptr,
-                            palette ? compact.palette_s.data() : nullptr,
                             tree.x.data(),
                             tree.y.data(),
                             tree.z.data(),
@@ -197,7 +188,7 @@ inline StateCost EvaluateStateKernel(const DeformationCostModel& model, const Ei
                             static_cast<int>(tree.x.size()),
                             model.out_of_bounds_voxel(),
                             model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible};
-  const std::uint8_t* clearance_half_cells = compact.clearance.data();
+  const std::uint8_t* clearance_half_cells = model.clearance_->data();
   const float inv_res = static_cast<float>(1.0 / g.resolution());
   constexpr float kSqrt3 = 1.7320508f, kSlack = 1e-3f;  // cells
   StateKernelSums sums;

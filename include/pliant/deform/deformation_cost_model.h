@@ -16,7 +16,7 @@
 #include <Eigen/Geometry>
 
 #include <pliant/deform/internal/body_sphere_tree.h>
-#include <pliant/deform/internal/compact_environment.h>
+#include <pliant/deform/internal/clearance_field.h>
 #include <pliant/deform/out_of_bounds_policy.h>
 #include <pliant/deform/pair_cost.h>
 #include <pliant/deform/point_body.h>
@@ -144,7 +144,7 @@ class DeformationCostModel final {
   DeformationCostModelParams params_;
   std::shared_ptr<const grid::SignedDistanceField> sdf_;  // shared by WithBody copies
   std::shared_ptr<const internal::BodySphereTree> body_tree_;  // EvaluateState's broad phase
-  std::shared_ptr<const internal::CompactEnvironment> compact_;  // shared by WithBody copies
+  std::shared_ptr<const std::vector<std::uint8_t>> clearance_;  // broad phase; shared by WithBody copies
 
   friend StateCost internal::EvaluateStateKernel(const DeformationCostModel&, const Eigen::Isometry3d&, bool);
 };

@@ -22,9 +22,6 @@ namespace pliant::deform::internal {
 struct StateKernelInput {
   CellTransform cells;
   const DeformationVoxel* env;
-  /// CompactEnvironment's palette index per cell and palette, or null: gather from env.
-  const std::uint16_t* material;
-  const float *palette_d, *palette_s;
   const float *x, *y, *z, *d, *s;
   int n;
   DeformationVoxel outside;
@@ -59,25 +56,13 @@ inline void ScalarStateKernel(const StateKernelInput& in, StateKernelSums* sums)
 }
 
 #if PLIANT_DEFORM_VECTOR_KERNEL
-/// Gathers (D, S) of four cells from the voxels with one 8-byte load per lane (they are adjacent).
+/// Gathers (D, S) of four cells with one 8-byte load per lane (they are adjacent).
 struct ScalarGather {
-  const DeformationVoxel* env;
-  void operator()(const Int4& linear, Float4* d, Float4* s) const {
+  void operator()(const DeformationVoxel* env, const Int4& linear, Float4* d, Float4* s) const {
     float ds[4][2];
     for (int k = 0; k < 4; ++k) std::memcpy(ds[k], &env[linear[k]].deformability, sizeof ds[k]);
     *d = Float4{ds[0][0], ds[1][0], ds[2][0], ds[3][0]};
     *s = Float4{ds[0][1], ds[1][1], ds[2][1], ds[3][1]};
-  }
-};
-
-/// Gathers (D, S) of four cells through CompactEnvironment's palette (2 bytes read per cell).
-struct ScalarPaletteGather {
-  const std::uint16_t* material;
-  const float *palette_d, *palette_s;
-  void operator()(const Int4& linear, Float4* d, Float4* s) const {
-    const int m[4] = {material[linear[0]], material[linear[1]], material[linear[2]], material[linear[3]]};
-    *d = Float4{palette_d[m[0]], palette_d[m[1]], palette_d[m[2]], palette_d[m[3]]};
-    *s = Float4{palette_s[m[0]], palette_s[m[1]], palette_s[m[2]], palette_s[m[3]]};
   }
 };
 
@@ -106,7 +91,7 @@ __attribute__((always_inline)) inline void VectorStateKernel(const StateKernelIn
     I linear, inside;
     in.cells.CellOf(x, y, z, &linear, &inside);
     F de, se;
-    gather(linear, &de, &se);
+    gather(in.env, linear, &de, &se);
     de = inside ? de : outside_d;
     se = inside ? se : outside_s;
     F c;
@@ -141,10 +126,10 @@ __attribute__((always_inline)) inline void VectorStateKernel(const StateKernelIn
 typedef float Float8 __attribute__((vector_size(32)));
 typedef std::int32_t Int8 __attribute__((vector_size(32)));
 
-/// Two hardware gathers of D and S from the voxels (a DeformationVoxel is three 4-byte words).
+/// Two hardware gathers of D and S (a DeformationVoxel is three 4-byte words).
 struct Avx2Gather {
-  const DeformationVoxel* env;
-  __attribute__((target("avx2"))) void operator()(const Int8& linear, Float8* d, Float8* s) const {
+  __attribute__((target("avx2"))) void operator()(const DeformationVoxel* env, const Int8& linear, Float8* d,
+                                                  Float8* s) const {
     const __m256i words = _mm256_mullo_epi32(reinterpret_cast<const __m256i&>(linear), _mm256_set1_epi32(3));
     const float* base = &env[0].deformability;
     const __m256 dv = _mm256_i32gather_ps(base, words, 4);
@@ -154,31 +139,11 @@ struct Avx2Gather {
   }
 };
 
-/// Palette indices with one 32-bit gather at 2-byte strides (the high half is the next cell's
-/// index, masked off; CompactEnvironment pads the array for the last cell), then D and S from
-/// the palette, which is small enough to stay in L1.
-struct Avx2PaletteGather {
-  const std::uint16_t* material;
-  const float *palette_d, *palette_s;
-  __attribute__((target("avx2"))) void operator()(const Int8& linear, Float8* d, Float8* s) const {
-    const __m256i pairs =
-        _mm256_i32gather_epi32(reinterpret_cast<const int*>(material), reinterpret_cast<const __m256i&>(linear), 2);
-    const __m256i m = _mm256_and_si256(pairs, _mm256_set1_epi32(0xFFFF));
-    const __m256 dv = _mm256_i32gather_ps(palette_d, m, 4);
-    const __m256 sv = _mm256_i32gather_ps(palette_s, m, 4);
-    std::memcpy(d, &dv, sizeof *d);
-    std::memcpy(s, &sv, sizeof *s);
-  }
-};
-
 /// The 8-lane loop compiled for AVX2 (no FMA: the cell arithmetic stays bit-identical to the
 /// scalar CellTransform::Cell, so every loop agrees on which cell a point is in).
 __attribute__((target("avx2"), noinline)) inline void StateKernelAvx2(const StateKernelInput& in,
                                                                       StateKernelSums* sums) {
-  if (in.material)
-    VectorStateKernel<Float8, Int8>(in, Avx2PaletteGather{in.material, in.palette_d, in.palette_s}, sums);
-  else
-    VectorStateKernel<Float8, Int8>(in, Avx2Gather{in.env}, sums);
+  VectorStateKernel<Float8, Int8>(in, Avx2Gather{}, sums);
 }
 
 /// True if this CPU runs AVX2 (checked once).
