@@ -8,6 +8,7 @@ option(PLIANT_BUILD_EXAMPLES "Build the examples" ${PLIANT_IS_TOP_LEVEL})
 option(PLIANT_WITH_OMPL "Build pliant::ompl, pliant::io and the pliant tool" ON)
 option(PLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLIANT_BUILD_FUZZERS "Build libFuzzer targets for our file readers (clang; implies ASan+UBSan)" OFF)
+option(PLIANT_UNITY_LIBRARIES "Unity-build pliant_io, pliant_ompl and the pliant tool (scripts/sanitize.sh)" OFF)
 set(PLIANT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party data (OMPL.app problems, robot URDFs) used by optional tests; they skip when absent")
 
@@ -40,13 +41,16 @@ target_include_directories(pliant INTERFACE
 target_link_libraries(pliant INTERFACE Eigen3::Eigen Threads::Threads)
 set(PLIANT_EXPORTED_TARGETS pliant)
 
+# Sanitizers (scripts/sanitize.sh, docs/conventions.md "Sanitizers and fuzzing"): every target is
+# built with ASan + UBSan, and every report is fatal. Release flags are untouched.
 if(PLIANT_BUILD_FUZZERS)
   set(PLIANT_SANITIZE ON)
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(PLIANT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  set(PLIANT_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${PLIANT_SANITIZER_FLAGS})
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(PLIANT_SANITIZE=1)  # e.g. no RLIMIT_AS (ASan's shadow), longer test time caps
 endif()
 
 if(PLIANT_WITH_OMPL)
@@ -54,17 +58,23 @@ if(PLIANT_WITH_OMPL)
 
   add_subdirectory(src/collision)   # pliant::collision — exact rigid checks (FCL)
   add_subdirectory(src/io)          # pliant::io — scenario and configuration files
+  if(PLIANT_BUILD_FUZZERS)  # coverage feedback for the readers the fuzzers drive (test/fuzz)
+    target_compile_options(pliant_io PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
   add_subdirectory(src/ompl_bridge) # pliant::ompl — the OMPL seams
   list(APPEND PLIANT_EXPORTED_TARGETS pliant_collision pliant_io pliant_ompl pliant_ompl_dep)
   add_subdirectory(src/cli)
-  if(PLIANT_BUILD_FUZZERS)
-    add_subdirectory(test/fuzz)
+  if(PLIANT_UNITY_LIBRARIES)  # far less instrumented template code to compile in sanitizer builds
+    set_target_properties(pliant_io pliant_ompl pliant_cli PROPERTIES UNITY_BUILD ON)
   endif()
 endif()
 
 if(PLIANT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(PLIANT_BUILD_FUZZERS AND PLIANT_WITH_OMPL)
+  add_subdirectory(test/fuzz)  # after enable_testing(): it adds the seed-regression tests
 endif()
 if(PLIANT_BUILD_BENCHMARKS)
   add_subdirectory(test/benchmarks)

@@ -28,8 +28,14 @@ if(PLIANT_WITH_OMPL)
 endif()
 
 if(PLIANT_WITH_OMPL)
+  set(consumer_args "")
+  if(PLIANT_SANITIZE)  # the installed libraries are instrumented: the consumer links the runtimes
+    string(REPLACE ";" " " san_flags "${PLIANT_SANITIZER_FLAGS}")
+    set(consumer_args "-DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}|-DCMAKE_CXX_FLAGS=${san_flags}")
+  endif()
   add_test(NAME consumer_cmake
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            "-DCONSUMER_ARGS=${consumer_args}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_consumer_test.cmake)
   set_tests_properties(consumer_cmake PROPERTIES LABELS consumer TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

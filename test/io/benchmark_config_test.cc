@@ -268,9 +268,10 @@ GTEST_TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
        "(known: pliant.p)"},
       {"fancyrrt.pliant.p = 0.2\n", "bench.cfg:30: [planner] fancyrrt.pliant.p = '0.2': unknown planner 'fancyrrt'"},
   };
-  for (const auto& [lines, message] : cases) {
+  for (const auto& c : cases) {  // not a structured binding: C++17 lambdas cannot capture those
+    const std::string& lines = c.first;
     const std::string m = ErrorOf([&] { Parse(Config(lines)); });
-    EXPECT_NE(m.find(message), std::string::npos) << lines << " -> " << m;
+    EXPECT_NE(m.find(c.second), std::string::npos) << lines << " -> " << m;
   }
 }
 

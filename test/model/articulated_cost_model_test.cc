@@ -125,7 +125,9 @@ TEST_F(ArticulatedCostModelTest, CostIsTheSumOfIndependentLinkModelsAtTheLinkPos
   KinematicData data(*tree_);
   int feasible_with_cost = 0, infeasible = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    const Eigen::Vector4d q(rng.Uniform(-2, 2), rng.Uniform(-1, 1.5), rng.Uniform(0, 0.05), rng.Uniform(-3, 3));
+    // Drawn one by one (in GCC's order): argument evaluation order differs between compilers.
+    const double q3 = rng.Uniform(-3, 3), q2 = rng.Uniform(0, 0.05), q1 = rng.Uniform(-1, 1.5);
+    const Eigen::Vector4d q(rng.Uniform(-2, 2), q1, q2, q3);
     ForwardKinematics(*tree_, q, &data, kBase);
     double cost = 0.0;
     bool feasible = true;

@@ -69,12 +69,26 @@ inline std::unique_ptr<Problem> MakeProblem(const test::TestScene& scene, RigidB
   return p;
 }
 
-/// Stops after `iterations` evaluations or `seconds`, whichever comes first. (OMPL's
+/// Factor on the tests' wall-clock caps: sanitizer builds (-DPLIANT_SANITIZE, scripts/sanitize.sh)
+/// plan about 10× slower. A cap only bounds a run that ends on its own (first solution or an
+/// iteration count), so stretching it leaves what the tests assert unchanged.
+#ifdef PLIANT_SANITIZE
+inline constexpr double kTimeCapScale = 10.0;
+#else
+inline constexpr double kTimeCapScale = 1.0;
+#endif
+
+/// Stops after kTimeCapScale × `seconds`.
+inline ob::PlannerTerminationCondition TimeCap(double seconds) {
+  return ob::timedPlannerTerminationCondition(kTimeCapScale * seconds);
+}
+
+/// Stops after `iterations` evaluations or kTimeCapScale × `seconds`, whichever comes first. (OMPL's
 /// IterationTerminationCondition converts to a PTC that points at itself, so a temporary one
 /// dangles; this counter is shared by the PTC and atomic for multi-threaded planners.)
 inline ob::PlannerTerminationCondition IterationsOrSeconds(unsigned iterations, double seconds) {
   auto count = std::make_shared<std::atomic<unsigned>>(0u);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kTimeCapScale * seconds);
   return ob::PlannerTerminationCondition(
       [count, iterations, deadline] { return ++*count > iterations || std::chrono::steady_clock::now() > deadline; });
 }

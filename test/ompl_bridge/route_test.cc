@@ -65,7 +65,7 @@ GTEST_TEST(CubeWallRoute, RigidCubeTakesHoleB) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(true), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
-                                     ob::timedPlannerTerminationCondition(8.0));
+                                     testing::TimeCap(8.0));
   const double d = SolvedDeformation(*p, out, "cube_wall(rigid) rrtconnect");
   ASSERT_NE(out.path, nullptr);
   const Eigen::Vector2d xy = testing::CrossingXY(*p, *out.path, kWallZ);
@@ -78,7 +78,7 @@ GTEST_TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
-                                     ob::timedPlannerTerminationCondition(8.0));
+                                     testing::TimeCap(8.0));
   const double d = SolvedDeformation(*p, out, "cube_wall(soft) rrtconnect validity-only");
   ASSERT_NE(out.path, nullptr);
   EXPECT_NEAR(testing::CrossingXY(*p, *out.path, kWallZ).x(), kHoleA, 0.04);
@@ -106,7 +106,7 @@ GTEST_TEST(CubeWallRoute, SoftCubeWithColdTrrtAvoidsDeformation) {
   // cost-32 step into the wall on the first try: exp(−32/100) > 0.5).
   const testing::Outcome out =
       Solve(*p, PlannerRegistry::Default().Allocate("trrt", p->si, {{"range", "0.2"}, {"init_temperature", "1e-3"}}),
-            objective, ob::timedPlannerTerminationCondition(8.0));
+            objective, testing::TimeCap(8.0));
   const double d = SolvedDeformation(*p, out, "cube_wall(soft) trrt work T0=1e-3");
   ASSERT_NE(out.path, nullptr);
   EXPECT_NEAR(testing::CrossingXY(*p, *out.path, kWallZ).x(), kHoleB, 0.04);

@@ -55,7 +55,7 @@ void SolveScene(Scene scene_kind, const Case& c) {
   const double cap = 8.0;
   const testing::Outcome out =
       Solve(*p, planner, objective,
-            c.iterations > 0 ? testing::IterationsOrSeconds(c.iterations, cap) : ob::timedPlannerTerminationCondition(cap));
+            c.iterations > 0 ? testing::IterationsOrSeconds(c.iterations, cap) : testing::TimeCap(cap));
   const double deformation =
       out.path ? testing::DensePathCost(*p, *out.path, deform::PathCostVariant::kSweptOnce).cost : -1.0;
   testing::Report((triple ? "triple_wall(1) r3 " : "cube_wall(soft) se3 ") + c.planner, out, deformation,

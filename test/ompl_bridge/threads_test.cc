@@ -111,11 +111,11 @@ void ExpectMultiThreadedSolve(test::TestScene scene, RigidBodySpace kind, const 
 
 GTEST_TEST(Threads, ParallelRrtPathsAreValid) {
   ExpectMultiThreadedSolve(test::TripleWall(0), RigidBodySpace::kTranslation3, "prrt", {{"thread_count", "2"}}, false,
-                           ob::timedPlannerTerminationCondition(8.0), "triple_wall(0) prrt 2 threads");
+                           testing::TimeCap(8.0), "triple_wall(0) prrt 2 threads");
   // pRRT stops at its first solution (~1.5 s here); the generous limit keeps the test stable
   // under sanitizers (3–5× slower) and on a loaded machine.
   ExpectMultiThreadedSolve(test::CubeWall(true), RigidBodySpace::kSE3, "prrt", {{"thread_count", "2"}}, false,
-                           ob::timedPlannerTerminationCondition(30.0), "cube_wall(rigid) prrt 2 threads");
+                           testing::TimeCap(30.0), "cube_wall(rigid) prrt 2 threads");
 }
 
 GTEST_TEST(Threads, CForestWithTheIntegralObjectiveFindsAValidPath) {

@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# Builds the whole test suite and the libFuzzer targets with clang + AddressSanitizer +
+# UndefinedBehaviorSanitizer in ./build-sanitize, runs ctest on it (every report is fatal), then runs
+# each fuzzer for a fixed time on a scratch copy of its seeds. CI runs it after the README's test
+# command (.ci/run); docs/conventions.md, "Sanitizers and fuzzing", has the policy.
+#   scripts/sanitize.sh
+#   PLIANT_SKIP_APT=1            packages already present (no apt-get)
+#   PLIANT_SANITIZE_DIR=dir      build directory (default build-sanitize)
+#   PLIANT_FUZZ_SECONDS=N        time per fuzzer (default 60; 0 skips fuzzing)
+#   PLIANT_SKIP_TESTS=1          build and fuzz only
+#   PLIANT_CMAKE_ARGS="..."      extra configure arguments
+#   PLIANT_KEEP_GOING=1          build what compiles, test and fuzz that, fail at the end
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+# clang-14 (compiler), libclang-rt-14-dev (the ASan/UBSan/LSan runtimes and libFuzzer's
+# libclang_rt.fuzzer*.a), llvm-14 (llvm-symbolizer: reports with file:line).
+packages=(clang-14 libclang-rt-14-dev llvm-14)
+if [[ "${PLIANT_SKIP_APT:-0}" != 1 ]]; then
+  missing=()
+  for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    sudo=""
+    [[ $(id -u) -ne 0 ]] && sudo="sudo"
+    echo "sanitize: installing ${missing[*]}"
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  fi
+fi
+
+build_dir="${PLIANT_SANITIZE_DIR:-build-sanitize}"
+[[ "$build_dir" = /* ]] || build_dir="$root/$build_dir"
+fuzz_seconds="${PLIANT_FUZZ_SECONDS:-60}"
+stage_start=$SECONDS
+script_start=$SECONDS
+summary=()
+stage_done() {  # $1 = name; prints and records the stage's wall time
+  local t=$((SECONDS - stage_start))
+  summary+=("$(printf '%-8s %4d s' "$1" "$t")")
+  echo "sanitize: stage $1 took ${t} s"
+  stage_start=$SECONDS
+}
+
+# Every sanitizer report fails the run: ASan and LSan exit non-zero, UBSan aborts the process
+# (-fno-sanitize-recover=all in CMakeLists.txt). LeakSanitizer needs ptrace; it works in our CI
+# container. Suppressions are only for uninstrumented third-party code (test/sanitizers/); they match
+# frames inside OMPL, built without frame pointers, so allocation stacks are unwound with DWARF
+# (fast_unwind_on_malloc=0, about 1.3x slower; 12 frames reach the planner's solve()).
+supp="$root/test/sanitizers"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_odr_violation=2:fast_unwind_on_malloc=0:malloc_context_size=12"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:report_error_type=1"
+export LSAN_OPTIONS="report_objects=0"
+[[ -f "$supp/ubsan.supp" ]] && UBSAN_OPTIONS+=":suppressions=$supp/ubsan.supp"
+[[ -f "$supp/lsan.supp" ]] && LSAN_OPTIONS+=":suppressions=$supp/lsan.supp"
+[[ -x /usr/lib/llvm-14/bin/llvm-symbolizer ]] && export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
+
+# shellcheck disable=SC2086
+# -O1 -g1: fast enough to run the suite, line tables for the reports; asserts stay on (no NDEBUG).
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1" \
+  -DPLIANT_BUILD_FUZZERS=ON -DPLIANT_SANITIZE=ON -DPLIANT_BUILD_TESTS=ON -DPLIANT_UNITY_LIBRARIES=ON \
+  -DPLIANT_BUILD_BENCHMARKS=OFF -DPLIANT_BUILD_EXAMPLES=OFF ${PLIANT_CMAKE_ARGS:-}
+stage_done configure
+build_failed=0
+if [[ "${PLIANT_KEEP_GOING:-0}" == 1 ]]; then
+  cmake --build "$build_dir" -j "$(nproc)" -- -k 0 || build_failed=1
+else
+  cmake --build "$build_dir" -j "$(nproc)"
+fi
+stage_done build
+
+tests_failed=0
+if [[ "${PLIANT_SKIP_TESTS:-0}" != 1 ]]; then
+  if ((build_failed)); then
+    ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 600 || tests_failed=1
+  else
+    ctest --test-dir "$build_dir" --output-on-failure -j "$(nproc)" --timeout 600
+  fi
+  stage_done ctest
+fi
+
+if ((fuzz_seconds > 0)); then
+  corpus=$(mktemp -d)
+  trap 'rm -rf "$corpus"' EXIT
+  mkdir -p "$corpus/scenario_fuzzer" "$corpus/grid_file_fuzzer"
+  cp data/scenarios/*.cfg test/data/scenarios/*.cfg "$corpus/scenario_fuzzer/"
+  cp test/fuzz/seeds/*.pgrid test/data/broken/*.pgrid "$corpus/grid_file_fuzzer/"
+  # Both fuzzers at once (one core each); any crash, leak, timeout or sanitizer report fails.
+  pids=()
+  for f in scenario_fuzzer grid_file_fuzzer; do
+    (cd "$corpus" && "$build_dir/test/fuzz/$f" "$corpus/$f" -max_total_time="$fuzz_seconds" \
+      -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$corpus/$f-" \
+      >"$corpus/$f.log" 2>&1) &
+    pids+=($!)
+  done
+  failed=0
+  for i in 0 1; do
+    f=$([[ $i == 0 ]] && echo scenario_fuzzer || echo grid_file_fuzzer)
+    if wait "${pids[$i]}"; then
+      echo "sanitize: $f: $(grep -E '^stat::number_of_executed_units' "$corpus/$f.log" | awk '{print $2}') inputs, no finding"
+    else
+      failed=1
+      echo "sanitize: $f FAILED; its log and the input that failed:"
+      tail -n 60 "$corpus/$f.log"
+      for a in "$corpus/$f-"*; do [[ -f "$a" ]] && { echo "--- $a (base64)"; base64 "$a"; }; done
+    fi
+  done
+  stage_done fuzz
+  ((failed == 0)) || exit 1
+fi
+
+printf 'sanitize: %s\n' "${summary[@]}" "$(printf '%-8s %4d s' total $((SECONDS - script_start)))"
+((build_failed == 0 && tests_failed == 0)) || { echo "sanitize: FAILED (build: $build_failed, tests: $tests_failed)"; exit 1; }
