@@ -17,19 +17,7 @@ root=$PWD
 # clang-14 (compiler), libclang-rt-14-dev (the ASan/UBSan/LSan runtimes and libFuzzer's
 # libclang_rt.fuzzer*.a), llvm-14 (llvm-symbolizer: reports with file:line).
 packages=(clang-14 libclang-rt-14-dev llvm-14)
-if [[ "${PLIANT_SKIP_APT:-0}" != 1 ]]; then
-  missing=()
-  for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  if ((${#missing[@]})); then
-    sudo=""
-    [[ $(id -u) -ne 0 ]] && sudo="sudo"
-    echo "sanitize: installing ${missing[*]}"
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-  fi
-fi
+scripts/install_packages.sh sanitize "${packages[@]}"
 
 build_dir="${PLIANT_SANITIZE_DIR:-build-sanitize}"
 [[ "$build_dir" = /* ]] || build_dir="$root/$build_dir"

@@ -15,19 +15,7 @@ packages=(
   python3 sqlite3 libbullet-dev
 )
 
-if [[ "${PLIANT_SKIP_APT:-0}" != 1 ]]; then
-  missing=()
-  for p in "${packages[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-  done
-  if ((${#missing[@]})); then
-    sudo=""
-    [[ $(id -u) -ne 0 ]] && sudo="sudo"
-    echo "setup: installing ${missing[*]}"
-    $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-  fi
-fi
+scripts/install_packages.sh setup "${packages[@]}"
 
 build_dir="${PLIANT_BUILD_DIR:-build}"
 # shellcheck disable=SC2086
