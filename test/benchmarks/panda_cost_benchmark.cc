@@ -24,7 +24,7 @@
 #include <pliant/io/mesh_loader.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/model/articulated_cost_model.h>
-#include <support/test_meshes.h>
+#include <pliant/model/shape_mesh.h>
 
 namespace pliant::bench {
 namespace {
@@ -53,10 +53,8 @@ struct Fixture {
     num_points = bodies.num_points();
     model = std::make_unique<model::ArticulatedCostModel>(tree, bodies, io::BuildEnvironment(scenario.environment));
     model::TriangleMesh env;
-    for (const deform::MaterialShape& box : scenario.environment.environment_shapes) {
-      const Eigen::Vector3d c = box.pose.translation(), h = 0.5 * box.size;
-      model::AppendMesh(test::MakeBoxMesh(c - h, c + h), &env);
-    }
+    for (const deform::MaterialShape& box : scenario.environment.environment_shapes)
+      model::AppendMesh(model::MakeShapeMesh(box), &env);
     environment = std::make_unique<fcl::CollisionObjectd>(ToFcl(env));
     for (int i = 1; i <= 7; ++i) {
       const int l = tree->LinkIndex("panda_link" + std::to_string(i));

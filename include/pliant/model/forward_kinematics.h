@@ -29,23 +29,6 @@ struct KinematicData {
   std::vector<Eigen::Isometry3d> X_WL;  ///< Pose of every link in the world, indexed as tree.links().
 };
 
-/// The motion M(θ) of a joint frame (X_JC): rotation about the axis, translation along it, or I.
-inline Eigen::Isometry3d JointMotion(const Joint& joint, double value) {
-  Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
-  switch (joint.type) {
-    case JointType::kRevolute:
-    case JointType::kContinuous:
-      M.linear() = Eigen::AngleAxisd(value, joint.axis).toRotationMatrix();
-      break;
-    case JointType::kPrismatic:
-      M.translation() = value * joint.axis;
-      break;
-    case JointType::kFixed:
-      break;
-  }
-  return M;
-}
-
 /// Value of joint j at q (mimics apply their multiplier and offset; 0 for fixed joints).
 inline double JointValue(const Joint& joint, const Eigen::VectorXd& q) {
   if (joint.q_index < 0) return 0.0;
