@@ -11,3 +11,5 @@
 #include <pliant/ompl_bridge/planner_registry.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
 #include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/ompl_bridge/state_cost_model.h>
+#include <pliant/ompl_bridge/state_map.h>

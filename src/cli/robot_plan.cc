@@ -102,7 +102,7 @@ int RunRobotPlan(const PlanOptions& options, const std::string& scenario_path) {
         const og::PathGeometric& path = setup.getSolutionPath();
         for (std::size_t i = 0; i < path.getStateCount(); ++i) {
           out << i;
-          const Eigen::VectorXd q = problem.cost->map().ToConfiguration(path.getState(i));
+          const Eigen::VectorXd q = problem.map->ToConfiguration(path.getState(i));
           for (int k = 0; k < q.size(); ++k) out << ',' << q[k];
           out << '\n';
         }

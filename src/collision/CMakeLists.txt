@@ -3,7 +3,7 @@
 find_package(fcl REQUIRED CONFIG)
 add_library(pliant_collision
   articulated_collision_checker.cc
-  hybrid_checker.cc
+  hybrid_cost_model.cc
   mesh_collision_checker.cc)
 add_library(pliant::collision ALIAS pliant_collision)
 set_target_properties(pliant_collision PROPERTIES EXPORT_NAME collision OUTPUT_NAME pliant_collision)

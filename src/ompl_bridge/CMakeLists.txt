@@ -4,15 +4,16 @@ add_library(pliant_ompl
   deformation_validity_checker.cc
   motion_sampler.cc
   planner_registry.cc
-  rigid_body_space.cc)
+  rigid_body_space.cc
+  state_cost_model.cc)
 add_library(pliant::ompl ALIAS pliant_ompl)
 set_target_properties(pliant_ompl PROPERTIES EXPORT_NAME ompl OUTPUT_NAME pliant_ompl)
 # OMPL types appear in this layer's public headers by design (it is the OMPL seam).
 target_link_libraries(pliant_ompl PUBLIC pliant pliant_io pliant_collision pliant_ompl_dep)
 pliant_set_warnings(pliant_ompl)
 
-# Scenario → OMPL problem (uses pliant::io).
-target_sources(pliant_ompl PRIVATE scenario_problem.cc)
+# Scenario → OMPL problem (uses pliant::io): rigid bodies and robot scenarios.
+target_sources(pliant_ompl PRIVATE scenario_problem.cc robot_problem.cc)
 
 # Pareto-weighted lattice A* planner.
 target_sources(pliant_ompl PRIVATE deformation_astar_planner.cc)
@@ -22,9 +23,3 @@ target_sources(pliant_ompl PRIVATE gradient_trrt_planner.cc)
 
 # Joint space of a kinematic tree (R^n with joint limits, SO(2) for continuous joints).
 target_sources(pliant_ompl PRIVATE joint_space.cc)
-
-# Articulated robots: validity, motion validation and objectives in joint space; robot scenarios.
-target_sources(pliant_ompl PRIVATE articulated_validity_checker.cc robot_problem.cc)
-
-# Hybrid validity (exact FCL for rigid mesh parts, deformation cost for soft ones).
-target_sources(pliant_ompl PRIVATE hybrid_validity_checker.cc)

@@ -14,6 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include <pliant/core/error.h>
+#include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
 
 namespace pliant::ompl_bridge {
@@ -58,9 +59,13 @@ ob::PlannerPtr DeformationAStarPlanner::Allocate(const ob::SpaceInformationPtr& 
                       "DeformationAStarPlanner: the state validity checker of the space information is not a "
                       "pliant::ompl_bridge::DeformationValidityChecker, so there is no deformation cost model; "
                       "construct the planner with (si, model, map) instead");
-  // Aliasing pointer: shares ownership of the checker, which owns the model.
-  std::shared_ptr<const deform::DeformationCostModel> model(checker, &checker->model());
-  return std::make_shared<DeformationAStarPlanner>(si, std::move(model), checker->map());
+  // The lattice applies to one rigid body on the grid (not to arms, nor to hybrid FCL checks).
+  const auto* rigid = dynamic_cast<const model::RigidBodyCostModel*>(&checker->cost().model());
+  const auto* map = dynamic_cast<const RigidBodyStateMap*>(&checker->cost().map());
+  PLIANT_THROW_UNLESS(rigid != nullptr && map != nullptr,
+                      "DeformationAStarPlanner: the lattice A* plans one rigid body on the grid; the validity "
+                      "checker's cost model is not a model::RigidBodyCostModel over a RigidBodyStateMap");
+  return std::make_shared<DeformationAStarPlanner>(si, rigid->model_ptr(), *map);
 }
 
 void DeformationAStarPlanner::setParetoWeight(double p) {

@@ -11,19 +11,14 @@ namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
 namespace {
-const deform::DeformationCostModel& Checked(const std::shared_ptr<const deform::DeformationCostModel>& model) {
-  PLIANT_THROW_UNLESS(model != nullptr, "DeformationMotionValidator: model is null");
-  return *model;
-}
 const ob::SpaceInformation* Checked(const ob::SpaceInformationPtr& si) {
   PLIANT_THROW_UNLESS(si != nullptr, "DeformationMotionValidator: space information is null");
   return si.get();
 }
 }  // namespace
 
-DeformationMotionValidator::DeformationMotionValidator(const ob::SpaceInformationPtr& si,
-                                                       std::shared_ptr<const deform::DeformationCostModel> model,
-                                                       const RigidBodyStateMap& map, double resolution)
-    : SubStateMotionValidator(si, MotionSampler(Checked(si), Checked(model), map, resolution)) {}
+DeformationMotionValidator::DeformationMotionValidator(const ob::SpaceInformationPtr& si, StateCostModel cost,
+                                                       double resolution)
+    : SubStateMotionValidator(si, MotionSampler(Checked(si), std::move(cost), resolution)) {}
 
 }  // namespace pliant::ompl_bridge

@@ -3,9 +3,7 @@
 /// Implementation of deformation_objectives.h.
 #include <pliant/ompl_bridge/deformation_objectives.h>
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <sstream>
 #include <utility>
@@ -20,58 +18,36 @@ namespace ob = ompl::base;
 
 namespace {
 
-const deform::DeformationCostModel& Checked(const std::shared_ptr<const deform::DeformationCostModel>& model,
-                                            const char* who) {
-  PLIANT_THROW_UNLESS(model != nullptr, who << ": model is null");
-  return *model;
-}
-
 const ob::SpaceInformation* Checked(const ob::SpaceInformationPtr& si, const char* who) {
   PLIANT_THROW_UNLESS(si != nullptr, who << ": space information is null");
   return si.get();
 }
 
-/// c(s) or +inf if infeasible.
-double StateCostOrInfinity(const deform::DeformationCostModel& model, const RigidBodyStateMap& map,
-                           const ob::State* s) {
-  const deform::StateCost c = model.EvaluateState(map.ToPose(s));
-  return c.feasible ? c.cost : std::numeric_limits<double>::infinity();
-}
-
 }  // namespace
 
 // ----------------------------------------------------------------------------------------------
-DeformationIntegralObjective::DeformationIntegralObjective(const ob::SpaceInformationPtr& si,
-                                                           std::shared_ptr<const deform::DeformationCostModel> model,
-                                                           const RigidBodyStateMap& map, double resolution)
+DeformationIntegralObjective::DeformationIntegralObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
+                                                           double resolution)
     : StateCostIntegralObjective(si, /*enableMotionCostInterpolation=*/true),
-      model_(std::move(model)),
-      sampler_(Checked(si, "DeformationIntegralObjective"), Checked(model_, "DeformationIntegralObjective"), map,
-               resolution) {
+      sampler_(Checked(si, "DeformationIntegralObjective"), std::move(cost), resolution) {
   description_ = "Deformation Integral";
 }
 
 ob::Cost DeformationIntegralObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(StateCostOrInfinity(*model_, sampler_.map(), s));
+  return ob::Cost(sampler_.cost().CostOrInfinity(s));
 }
 
 ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const std::optional<double> total =
-      internal::TrapezoidIntegral(sampler_, s1, s2, si_->distance(s1, s2), [&](const ob::State* s) {
-        return StateCostOrInfinity(*model_, sampler_.map(), s);
-      });
+  const std::optional<double> total = internal::TrapezoidIntegral(
+      sampler_, s1, s2, si_->distance(s1, s2), [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
   return total ? ob::Cost(*total) : infiniteCost();
 }
 
 // ----------------------------------------------------------------------------------------------
-DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr& si,
-                                                   std::shared_ptr<const deform::DeformationCostModel> model,
-                                                   const RigidBodyStateMap& map, double path_length_weight,
-                                                   double resolution)
+DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
+                                                   double path_length_weight, double resolution)
     : MechanicalWorkOptimizationObjective(si, path_length_weight),
-      model_(std::move(model)),
-      sampler_(Checked(si, "DeformationWorkObjective"), Checked(model_, "DeformationWorkObjective"), map,
-               resolution) {
+      sampler_(Checked(si, "DeformationWorkObjective"), std::move(cost), resolution) {
   PLIANT_THROW_UNLESS(std::isfinite(path_length_weight) && path_length_weight >= 0.0,
                       "DeformationWorkObjective: path_length_weight must be finite and >= 0, got "
                           << path_length_weight);
@@ -79,25 +55,22 @@ DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr
 }
 
 ob::Cost DeformationWorkObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(StateCostOrInfinity(*model_, sampler_.map(), s));
+  return ob::Cost(sampler_.cost().CostOrInfinity(s));
 }
 
 ob::Cost DeformationWorkObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
   const std::optional<double> work = internal::PositiveIncrements(
-      sampler_, s1, s2, [&](const ob::State* s) { return StateCostOrInfinity(*model_, sampler_.map(), s); });
+      sampler_, s1, s2, [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
   if (!work) return infiniteCost();
   return ob::Cost(*work + pathLengthWeight_ * si_->distance(s1, s2));
 }
 
 // ----------------------------------------------------------------------------------------------
-WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInformationPtr& si,
-                                                           std::shared_ptr<const deform::DeformationCostModel> model,
-                                                           const RigidBodyStateMap& map, double p,
-                                                           deform::PathCostVariant variant, double resolution)
+WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
+                                                           double p, deform::PathCostVariant variant,
+                                                           double resolution)
     : OptimizationObjective(si),
-      model_(std::move(model)),
-      sampler_(Checked(si, "WeightedDeformationObjective"), Checked(model_, "WeightedDeformationObjective"), map,
-               resolution),
+      sampler_(Checked(si, "WeightedDeformationObjective"), std::move(cost), resolution),
       p_(p),
       variant_(variant) {
   PLIANT_THROW_UNLESS(p >= 0.0 && p <= 1.0, "WeightedDeformationObjective: p must be in [0, 1], got " << p);
@@ -110,13 +83,13 @@ WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInform
 }
 
 ob::Cost WeightedDeformationObjective::stateCost(const ob::State* s) const {
-  const double c = StateCostOrInfinity(*model_, sampler_.map(), s);
+  const double c = sampler_.cost().CostOrInfinity(s);
   return std::isinf(c) ? infiniteCost() : ob::Cost(p_ * c);
 }
 
 ob::Cost WeightedDeformationObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const deform::PathCost d = deform::EvaluatePathCost(*model_, sampler_.Poses(s1, s2), variant_,
-                                                      /*charge_first_state=*/false);
+  const deform::PathCost d =
+      sampler_.cost().model().EvaluatePathCost(sampler_.Configurations(s1, s2), variant_, /*charge_first_state=*/false);
   if (!d.feasible) return infiniteCost();
   return ob::Cost((1.0 - p_) * si_->distance(s1, s2) + p_ * d.cost);
 }

@@ -12,22 +12,25 @@
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
-DeformationValidityChecker::DeformationValidityChecker(const ob::SpaceInformationPtr& si,
-                                                       std::shared_ptr<const deform::DeformationCostModel> model,
-                                                       const RigidBodyStateMap& map)
-    : StateValidityChecker(si), model_(std::move(model)), map_(map) {
+namespace {
+const ob::SpaceInformationPtr& Checked(const ob::SpaceInformationPtr& si) {
   PLIANT_THROW_UNLESS(si != nullptr, "DeformationValidityChecker: space information is null");
-  PLIANT_THROW_UNLESS(model_ != nullptr, "DeformationValidityChecker: model is null");
-  map_.CheckCompatible(*si->getStateSpace());
+  return si;
+}
+}  // namespace
+
+DeformationValidityChecker::DeformationValidityChecker(const ob::SpaceInformationPtr& si, StateCostModel cost)
+    : StateValidityChecker(Checked(si)), cost_(std::move(cost)) {
+  cost_.map().CheckCompatible(*si->getStateSpace());
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
 }
 
 bool DeformationValidityChecker::isValid(const ob::State* state) const {
-  return si_->satisfiesBounds(state) && model_->IsFeasible(map_.ToPose(state));
+  return si_->satisfiesBounds(state) && cost_.Evaluate(state).feasible;
 }
 
 double DeformationValidityChecker::clearance(const ob::State* state) const {
-  return model_->Clearance(map_.ToPose(state));
+  return cost_.model().Clearance(cost_.Configuration(state));
 }
 
 }  // namespace pliant::ompl_bridge

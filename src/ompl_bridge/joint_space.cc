@@ -97,13 +97,7 @@ void JointStateMap::ToConfiguration(const ob::State* state, Eigen::VectorXd* q) 
   }
 }
 
-Eigen::VectorXd JointStateMap::ToConfiguration(const ob::State* state) const {
-  Eigen::VectorXd q;
-  ToConfiguration(state, &q);
-  return q;
-}
-
-void JointStateMap::FromConfiguration(const Eigen::VectorXd& q, ob::State* state) const {
+void JointStateMap::FromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q, ob::State* state) const {
   PLIANT_THROW_UNLESS(q.size() == num_positions(), "JointStateMap::FromConfiguration: q has "
                                                        << q.size() << " entries, the space has " << num_positions());
   if (!compound_) {

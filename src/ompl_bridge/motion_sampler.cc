@@ -10,19 +10,17 @@
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
-MotionSampler::MotionSampler(const ob::SpaceInformation* si, const deform::DeformationCostModel& model,
-                             const RigidBodyStateMap& map, double resolution)
-    : si_(si), map_(map), body_radius_(model.body().radius()), resolution_(resolution) {
+MotionSampler::MotionSampler(const ob::SpaceInformation* si, StateCostModel cost, double resolution)
+    : si_(si), cost_(std::move(cost)), resolution_(resolution) {
   PLIANT_THROW_UNLESS(si_ != nullptr, "MotionSampler: space information is null");
-  map_.CheckCompatible(*si_->getStateSpace());
+  cost_.map().CheckCompatible(*si_->getStateSpace());
   PLIANT_THROW_UNLESS(std::isfinite(resolution) && resolution >= 0.0,
                       "MotionSampler: resolution must be finite and >= 0 (0 = grid resolution), got " << resolution);
-  if (resolution_ == 0.0) resolution_ = model.environment().geometry().resolution();
+  if (resolution_ == 0.0) resolution_ = cost_.model().resolution();
 }
 
 double MotionSampler::DisplacementBound(const ob::State* a, const ob::State* b) const {
-  const double dt = (map_.ToPose(b).translation() - map_.ToPose(a).translation()).norm();
-  return dt + map_.RotationAngle(a, b) * body_radius_;
+  return cost_.model().DisplacementBound(cost_.Configuration(a), cost_.Configuration(b));
 }
 
 unsigned MotionSampler::SegmentCount(const ob::State* a, const ob::State* b) const {
@@ -32,14 +30,14 @@ unsigned MotionSampler::SegmentCount(const ob::State* a, const ob::State* b) con
   return static_cast<unsigned>(steps);
 }
 
-std::vector<Eigen::Isometry3d> MotionSampler::Poses(const ob::State* a, const ob::State* b) const {
-  std::vector<Eigen::Isometry3d> poses;
+std::vector<Eigen::VectorXd> MotionSampler::Configurations(const ob::State* a, const ob::State* b) const {
+  std::vector<Eigen::VectorXd> configurations;
   VisitSubStates(a, b, [&](unsigned k, unsigned n, const ob::State* s) {
-    if (k == 0) poses.reserve(n + 1);
-    poses.push_back(map_.ToPose(s));
+    if (k == 0) configurations.reserve(n + 1);
+    configurations.push_back(cost_.Configuration(s));
     return true;
   });
-  return poses;
+  return configurations;
 }
 
 }  // namespace pliant::ompl_bridge

@@ -10,7 +10,6 @@
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
-#include <pliant/ompl_bridge/hybrid_validity_checker.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
 
 namespace ob = ompl::base;
@@ -59,14 +58,12 @@ ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_na
 }
 
 ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const ob::SpaceInformationPtr& si,
-                                                      std::shared_ptr<const deform::DeformationCostModel> model,
-                                                      const RigidBodyStateMap& map, double p,
+                                                      const StateCostModel& cost, double p,
                                                       deform::PathCostVariant variant) {
   switch (kind) {
-    case ObjectiveKind::kWeighted:
-      return std::make_shared<WeightedDeformationObjective>(si, std::move(model), map, p, variant);
-    case ObjectiveKind::kWork: return std::make_shared<DeformationWorkObjective>(si, std::move(model), map);
-    case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, std::move(model), map);
+    case ObjectiveKind::kWeighted: return std::make_shared<WeightedDeformationObjective>(si, cost, p, variant);
+    case ObjectiveKind::kWork: return std::make_shared<DeformationWorkObjective>(si, cost);
+    case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, cost);
     case ObjectiveKind::kAuto: break;
   }
   throw std::invalid_argument("MakeDeformationObjective: resolve ObjectiveKind::kAuto first (ResolveObjective)");
@@ -78,22 +75,24 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   deform::DeformationCostModelParams params;
   params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
   std::shared_ptr<const deform::DeformationCostModel> model;
-  std::shared_ptr<const collision::HybridChecker> hybrid;
+  std::shared_ptr<const collision::HybridCostModel> hybrid;
+  const RigidBodySpace space = problem.state_space;
+  const RigidBodyStateMap map(space, space == RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0);
   if (!problem.robot.empty() && !problem.world.empty() && options.rigid_check == RigidCheck::kExact) {
     const io::ScenarioMeshData meshes = io::LoadScenarioMeshes(scenario);
     model = std::make_shared<const deform::DeformationCostModel>(io::BuildMeshEnvironment(scenario, meshes, false),
                                                                  io::BuildBody(scenario), params);
-    hybrid = std::make_shared<const collision::HybridChecker>(
-        std::make_shared<const collision::MeshCollisionChecker>(meshes.robot_B, meshes.rigid_world_W), model);
+    hybrid = std::make_shared<const collision::HybridCostModel>(
+        StateCostModel(model, map).model_ptr(),
+        std::make_shared<const collision::MeshCollisionChecker>(meshes.robot_B, meshes.rigid_world_W));
   } else {
     model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
                                                                  io::BuildBody(scenario), params);
   }
+  const StateCostModel checked = hybrid ? StateCostModel(hybrid, map) : StateCostModel(model, map);
   auto feasible = [&](const Eigen::Isometry3d& X_WB) {
-    return hybrid ? hybrid->IsFeasible(X_WB) : model->IsFeasible(X_WB);
+    return checked.model().IsFeasible(map.pose_map().FromPose(X_WB));
   };
-  const RigidBodySpace space = problem.state_space;
-  const RigidBodyStateMap map(space, space == RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0);
   const Eigen::AlignedBox3d volume = io::PlanningVolume(scenario);
 
   auto setup = std::make_shared<og::SimpleSetup>(MakeRigidBodyStateSpace(space, volume));
@@ -105,9 +104,8 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
     if (!si->params().setParam(key, value))
       throw std::invalid_argument(scenario.source + ": [problem] " + key + " = " + value + ": OMPL rejected the value");
   }
-  if (hybrid) setup->setStateValidityChecker(std::make_shared<HybridValidityChecker>(si, hybrid, map));
-  else setup->setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, model, map));
-  si->setMotionValidator(std::make_shared<DeformationMotionValidator>(si, model, map));
+  setup->setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, checked));
+  si->setMotionValidator(std::make_shared<DeformationMotionValidator>(si, checked));
 
   ob::ScopedState<> start(si->getStateSpace()), goal(si->getStateSpace());
   map.FromPose(problem.start.ToIsometry(), start.get());
@@ -124,8 +122,12 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
 
   DeformationProblem result{model, map, setup, ResolveObjective(options.objective, options.planner_name), hybrid};
   setup->setOptimizationObjective(
-      MakeDeformationObjective(result.objective, si, model, map, options.p, options.variant));
+      MakeDeformationObjective(result.objective, si, StateCostModel(model, map), options.p, options.variant));
   return result;
+}
+
+StateCostModel DeformationProblem::checked() const {
+  return hybrid ? StateCostModel(hybrid, map) : StateCostModel(model, map);
 }
 
 PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometric& path) {
@@ -133,12 +135,14 @@ PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometr
   report.states = path.getStateCount();
   report.length = path.length();
   const ob::SpaceInformationPtr& si = problem.setup->getSpaceInformation();
-  const MotionSampler sampler(si.get(), *problem.model, problem.map);
+  const MotionSampler sampler(si.get(), StateCostModel(problem.model, problem.map));
+  std::vector<Eigen::VectorXd> configurations;
   for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-    std::vector<Eigen::Isometry3d> poses = sampler.Poses(path.getState(i), path.getState(i + 1));
-    report.poses.insert(report.poses.end(), poses.begin() + (i == 0 ? 0 : 1), poses.end());
+    std::vector<Eigen::VectorXd> motion = sampler.Configurations(path.getState(i), path.getState(i + 1));
+    configurations.insert(configurations.end(), motion.begin() + (i == 0 ? 0 : 1), motion.end());
   }
-  if (path.getStateCount() == 1) report.poses.push_back(problem.map.ToPose(path.getState(0)));
+  if (path.getStateCount() == 1) configurations.push_back(problem.map.ToConfiguration(path.getState(0)));
+  for (const Eigen::VectorXd& q : configurations) report.poses.push_back(problem.map.pose_map().ToPose(q));
   const deform::PathCost swept =
       deform::EvaluatePathCost(*problem.model, report.poses, deform::PathCostVariant::kSweptOnce);
   const deform::PathCost per_state =
@@ -147,8 +151,8 @@ PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometr
   for (std::size_t i = 0; i < path.getStateCount() && report.feasible; ++i)
     report.feasible = si->satisfiesBounds(path.getState(i));
   if (problem.hybrid)
-    for (std::size_t i = 0; i < report.poses.size() && report.feasible; ++i)
-      report.feasible = problem.hybrid->IsFeasible(report.poses[i]);
+    for (std::size_t i = 0; i < configurations.size() && report.feasible; ++i)
+      report.feasible = !problem.hybrid->Collides(configurations[i]);
   report.deformation_cost = swept.cost;
   report.deformation_cost_per_state = per_state.cost;
   return report;

@@ -59,3 +59,12 @@ if(PLIANT_WITH_OMPL)
   target_compile_definitions(omplapp_checker_benchmark PRIVATE PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}")
   pliant_set_warnings(omplapp_checker_benchmark)
 endif()
+
+# GradienT-RRT vs stock T-RRT on the Panda soft-reach scenario (shared data; docs/benchmarks.md).
+if(PLIANT_WITH_OMPL)
+  add_executable(panda_planner_benchmark panda_planner_benchmark.cc)
+  target_link_libraries(panda_planner_benchmark PRIVATE pliant::ompl pliant::io)
+  target_compile_definitions(panda_planner_benchmark PRIVATE PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}"
+    PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  pliant_set_warnings(panda_planner_benchmark)
+endif()

@@ -3,7 +3,7 @@
 /// Voxel checker vs exact FCL on the OMPL.app problems, side by side in one process: solved rate
 /// of a stock planner over N seeded runs per problem with (a) every mesh part in the voxel grid
 /// (RigidCheck::kVoxel, DeformationValidityChecker) and (b) FCL mesh–mesh (RigidCheck::kExact,
-/// HybridValidityChecker; all materials rigid, so it is a plain collision checker). Every path
+/// collision::HybridCostModel; all materials rigid, so it is a plain collision checker). Every path
 /// the voxel checker accepts is then re-checked with FCL at a step of resolution/8 and the
 /// largest FCL contact depth is reported against the documented voxel tolerance (√3 cells).
 /// Not a Google Benchmark: planning runs are seconds long. docs/benchmarks.md has the figures.

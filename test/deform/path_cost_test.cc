@@ -237,5 +237,32 @@ TEST(EvaluatePathCost, SweptOnceNeverExceedsPerStateOnRandomPaths) {
   }
 }
 
+// Several bodies per state (an arm's links): within a state every point of every body pays;
+// swept once, a cell one body deformed is free for every body afterwards.
+TEST(PathCostTest, BodiesOfOneStateShareTheSweptCells) {
+  const DeformationCostModel a(SlabEnvironment(kSoftWall), RowBody({kRigidBody}));
+  const DeformationCostModel b = a.WithBody(RowBody({kRigidBody}));
+  const Eigen::Isometry3d in = At(Eigen::Vector3d(4.5, 1.5, 1.5)), out = At(Eigen::Vector3d(1.5, 1.5, 1.5));
+  const double c = *PairCost(kSoftWall, kRigidBody);  // rigid point in the soft slab: S_e
+  // State 0: a and b in the same cell (both pay); state 1: b again in it (removed), a outside.
+  const std::vector<std::vector<PlacedBody>> states{{{&a, in}, {&b, in}}, {{&a, out}, {&b, in}}};
+  EXPECT_DOUBLE_EQ(EvaluatePathCost(states, PathCostVariant::kPerState).cost, 3.0 * c);
+  EXPECT_DOUBLE_EQ(EvaluatePathCost(states, PathCostVariant::kSweptOnce).cost, 2.0 * c);
+  EXPECT_DOUBLE_EQ(EvaluatePathCost(states, PathCostVariant::kSweptOnce, false).cost, 0.0);
+  EXPECT_DOUBLE_EQ(EvaluatePathCost(states, PathCostVariant::kPerState, false).cost, c);
+  // One body per state is the single-body function.
+  const std::vector<Eigen::Isometry3d> poses = StepsAlongX(2, 8);
+  std::vector<std::vector<PlacedBody>> single;
+  for (const Eigen::Isometry3d& X : poses) single.push_back({PlacedBody{&a, X}});
+  for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce})
+    EXPECT_EQ(EvaluatePathCost(single, v).cost, EvaluatePathCost(a, poses, v).cost);
+  // Any infeasible body (here outside the grid, OutOfBoundsPolicy::kInfeasible) makes the state
+  // infeasible; a null model is an error.
+  const Eigen::Isometry3d outside = At(Eigen::Vector3d(-5.0, 1.5, 1.5));
+  for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce})
+    EXPECT_FALSE(EvaluatePathCost({{{&a, in}, {&b, outside}}}, v).feasible);
+  EXPECT_THROW(EvaluatePathCost({{{nullptr, in}}}, PathCostVariant::kPerState), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace pliant::deform

@@ -29,4 +29,4 @@ pliant_add_test(ompl_bridge_robot_problem_test robot_problem_test.cc LIBS pliant
 pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS pliant::ompl pliant::io)
 
 # Exact rigid checks of articulated robots (self-collision, rigid shapes) through the checker.
-pliant_add_test(ompl_bridge_articulated_validity_checker_test articulated_validity_checker_test.cc LIBS pliant::ompl)
+pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS pliant::ompl)

@@ -22,18 +22,17 @@ using testing::SetPosition;
 
 GTEST_TEST(MotionSampler, TranslationStepCount) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
-  const MotionSampler sampler(p->si.get(), *p->model, *p->map);
+  const MotionSampler sampler(p->si.get(), p->cost());
   EXPECT_DOUBLE_EQ(sampler.resolution(), 0.01);
-  EXPECT_DOUBLE_EQ(sampler.body_radius(), 0.0);
   ob::ScopedState<> a(p->si), b(p->si);
   SetPosition(*p, {0.105, 0.015, 0.105}, a.get());
   SetPosition(*p, {0.105, 0.080, 0.105}, b.get());  // 6.5 cells → 7 steps
   EXPECT_NEAR(sampler.DisplacementBound(a.get(), b.get()), 0.065, 1e-15);
   EXPECT_EQ(sampler.SegmentCount(a.get(), b.get()), 7u);
   EXPECT_EQ(sampler.SegmentCount(a.get(), a.get()), 1u);  // a zero motion still checks its end
-  const MotionSampler fine(p->si.get(), *p->model, *p->map, 0.0025);
+  const MotionSampler fine(p->si.get(), p->cost(), 0.0025);
   EXPECT_EQ(fine.SegmentCount(a.get(), b.get()), 26u);
-  const std::vector<Eigen::Isometry3d> poses = sampler.Poses(a.get(), b.get());
+  const std::vector<Eigen::Isometry3d> poses = testing::Poses(*p, sampler, a.get(), b.get());
   ASSERT_EQ(poses.size(), 8u);
   EXPECT_TRUE(poses.front().isApprox(p->map->ToPose(a.get())));
   EXPECT_TRUE(poses.back().isApprox(p->map->ToPose(b.get())));
@@ -42,7 +41,7 @@ GTEST_TEST(MotionSampler, TranslationStepCount) {
 
 GTEST_TEST(MotionSampler, VisitsEndpointsThemselvesAndStopsEarly) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
-  const MotionSampler sampler(p->si.get(), *p->model, *p->map);
+  const MotionSampler sampler(p->si.get(), p->cost());
   ob::ScopedState<> a(p->si), b(p->si);
   SetPosition(*p, {0.105, 0.015, 0.105}, a.get());
   SetPosition(*p, {0.105, 0.080, 0.105}, b.get());
@@ -70,15 +69,15 @@ GTEST_TEST(MotionSampler, VisitsEndpointsThemselvesAndStopsEarly) {
 GTEST_TEST(MotionSampler, NoBodyPointMovesMoreThanOneStepInSE3) {
   const test::TestScene scene = test::CubeWall(false);
   const auto p = MakeProblem(scene, RigidBodySpace::kSE3);
-  const MotionSampler sampler(p->si.get(), *p->model, *p->map);
-  EXPECT_NEAR(sampler.body_radius(), std::sqrt(3.0) * 0.04, 1e-6);
+  const MotionSampler sampler(p->si.get(), p->cost());
+  EXPECT_NEAR(p->model->body().radius(), std::sqrt(3.0) * 0.04, 1e-6);
   ob::ScopedState<ob::SE3StateSpace> a(p->si), b(p->si);
   std::mt19937 rng(7);
   std::uniform_int_distribution<int> pick(0, scene.body->size() - 1);
   for (int trial = 0; trial < 20; ++trial) {
     a.random();
     b.random();
-    const std::vector<Eigen::Isometry3d> poses = sampler.Poses(a.get(), b.get());
+    const std::vector<Eigen::Isometry3d> poses = testing::Poses(*p, sampler, a.get(), b.get());
     ASSERT_EQ(poses.size(), sampler.SegmentCount(a.get(), b.get()) + 1u);
     for (std::size_t k = 1; k < poses.size(); ++k) {
       for (int j = 0; j < 10; ++j) {
@@ -88,16 +87,18 @@ GTEST_TEST(MotionSampler, NoBodyPointMovesMoreThanOneStepInSE3) {
     }
     // Rotation angle: 2·acos|<qa, qb>|, consistent with the poses.
     const Eigen::AngleAxisd delta(poses.front().linear().transpose() * poses.back().linear());
-    EXPECT_NEAR(p->map->RotationAngle(a.get(), b.get()), delta.angle(), 1e-9);
+    EXPECT_NEAR(p->map->pose_map().RotationAngle(p->map->ToConfiguration(a.get()), p->map->ToConfiguration(b.get())),
+                delta.angle(), 1e-9);
   }
 }
 
 GTEST_TEST(MotionSampler, RejectsBadInputs) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
-  EXPECT_THROW(MotionSampler(nullptr, *p->model, *p->map), std::invalid_argument);
-  EXPECT_THROW(MotionSampler(p->si.get(), *p->model, *p->map, -0.1), std::invalid_argument);
-  EXPECT_THROW(MotionSampler(p->si.get(), *p->model, *p->map, std::nan("")), std::invalid_argument);
-  EXPECT_THROW(MotionSampler(p->si.get(), *p->model, RigidBodyStateMap(RigidBodySpace::kSE2)), std::invalid_argument);
+  EXPECT_THROW(MotionSampler(nullptr, p->cost()), std::invalid_argument);
+  EXPECT_THROW(MotionSampler(p->si.get(), p->cost(), -0.1), std::invalid_argument);
+  EXPECT_THROW(MotionSampler(p->si.get(), p->cost(), std::nan("")), std::invalid_argument);
+  EXPECT_THROW(MotionSampler(p->si.get(), StateCostModel(p->model, RigidBodyStateMap(RigidBodySpace::kSE2))),
+               std::invalid_argument);
 }
 
 }  // namespace

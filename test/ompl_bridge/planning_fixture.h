@@ -42,6 +42,9 @@ struct Problem {
   ob::State* start = nullptr;  // owned by si (freed in the destructor)
   ob::State* goal = nullptr;
 
+  /// The model and map behind the seam.
+  StateCostModel cost() const { return StateCostModel(model, *map); }
+
   Problem() = default;
   Problem(const Problem&) = delete;
   Problem& operator=(const Problem&) = delete;
@@ -119,13 +122,21 @@ inline Outcome Solve(const Problem& problem, const ob::PlannerPtr& planner,
   return out;
 }
 
+/// Body poses of the sub-states of a → b (MotionSampler::Configurations through the rigid map).
+inline std::vector<Eigen::Isometry3d> Poses(const Problem& problem, const MotionSampler& sampler, const ob::State* a,
+                                            const ob::State* b) {
+  std::vector<Eigen::Isometry3d> poses;
+  for (const Eigen::VectorXd& q : sampler.Configurations(a, b)) poses.push_back(problem.map->pose_map().ToPose(q));
+  return poses;
+}
+
 /// Deformation cost of `path` sampled at the grid resolution (each cell charged once or per state).
 inline deform::PathCost DensePathCost(const Problem& problem, const og::PathGeometric& path,
                                       deform::PathCostVariant variant) {
-  const MotionSampler sampler(problem.si.get(), *problem.model, *problem.map);
+  const MotionSampler sampler(problem.si.get(), problem.cost());
   std::vector<Eigen::Isometry3d> poses{problem.map->ToPose(path.getState(0))};
   for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-    const std::vector<Eigen::Isometry3d> motion = sampler.Poses(path.getState(i - 1), path.getState(i));
+    const std::vector<Eigen::Isometry3d> motion = Poses(problem, sampler, path.getState(i - 1), path.getState(i));
     poses.insert(poses.end(), motion.begin() + 1, motion.end());
   }
   return deform::EvaluatePathCost(*problem.model, poses, variant);
@@ -200,18 +211,18 @@ inline bool RevalidatePath(const Problem& problem, const og::PathGeometric& path
   if (problem.si->distance(path.getState(path.getStateCount() - 1), problem.goal) > goal_tolerance)
     fail("path misses the goal");
   const double cell = problem.model->environment().geometry().resolution();
-  const MotionSampler sampler(problem.si.get(), *problem.model, *problem.map, cell);
-  const MotionSampler strict(problem.si.get(), *problem.model, *problem.map, 0.25 * cell);
+  const MotionSampler sampler(problem.si.get(), problem.cost(), cell);
+  const MotionSampler strict(problem.si.get(), problem.cost(), 0.25 * cell);
   int clipping = 0;
   for (std::size_t i = 1; ok && i < path.getStateCount(); ++i) {
     if (!problem.si->satisfiesBounds(path.getState(i))) fail("state " + std::to_string(i) + " is out of bounds");
-    for (const Eigen::Isometry3d& X : sampler.Poses(path.getState(i - 1), path.getState(i))) {
+    for (const Eigen::Isometry3d& X : Poses(problem, sampler, path.getState(i - 1), path.getState(i))) {
       if (!problem.model->IsFeasible(X)) {
         fail("segment " + std::to_string(i) + " has an infeasible pose at the grid resolution");
         break;
       }
     }
-    for (const Eigen::Isometry3d& X : strict.Poses(path.getState(i - 1), path.getState(i))) {
+    for (const Eigen::Isometry3d& X : Poses(problem, strict, path.getState(i - 1), path.getState(i))) {
       if (!problem.model->IsFeasible(X)) {
         ++clipping;
         break;

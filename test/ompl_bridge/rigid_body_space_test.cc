@@ -83,6 +83,11 @@ GTEST_TEST(RigidBodyStateMap, Translation3UsesFixedOrientation) {
   EXPECT_EQ(back, s);
 }
 
+// Rotation angle between two states (model::RigidBodyPoseMap::RotationAngle of their configurations).
+double Angle(const RigidBodyStateMap& map, const ob::State* a, const ob::State* b) {
+  return map.pose_map().RotationAngle(map.ToConfiguration(a), map.ToConfiguration(b));
+}
+
 GTEST_TEST(RigidBodyStateMap, SE2PoseIsPlanarAtPlaneHeight) {
   const RigidBodyStateMap map(RigidBodySpace::kSE2, 0.25);
   ob::ScopedState<ob::SE2StateSpace> s(MakeRigidBodyStateSpace(RigidBodySpace::kSE2, kBox));
@@ -98,7 +103,7 @@ GTEST_TEST(RigidBodyStateMap, SE2PoseIsPlanarAtPlaneHeight) {
   // Shortest yaw difference across ±π.
   s->setYaw(3.0);
   t->setYaw(-3.0);
-  EXPECT_NEAR(map.RotationAngle(s.get(), t.get()), 2.0 * 3.14159265358979323846 - 6.0, 1e-12);
+  EXPECT_NEAR(Angle(map, s.get(), t.get()), 2.0 * 3.14159265358979323846 - 6.0, 1e-12);
 }
 
 GTEST_TEST(RigidBodyStateMap, SE3RoundTripAndRotationAngle) {
@@ -111,13 +116,13 @@ GTEST_TEST(RigidBodyStateMap, SE3RoundTripAndRotationAngle) {
   map.FromPose(X, a.get());
   EXPECT_TRUE(map.ToPose(a.get()).isApprox(X, 1e-12));
   map.FromPose(Eigen::Isometry3d(Eigen::Translation3d(0.2, 0.4, 0.6)), b.get());
-  EXPECT_NEAR(map.RotationAngle(a.get(), b.get()), 0.9, 1e-12);
+  EXPECT_NEAR(Angle(map, a.get(), b.get()), 0.9, 1e-12);
   // q and −q are the same rotation.
   b->rotation().w = -a->rotation().w;
   b->rotation().x = -a->rotation().x;
   b->rotation().y = -a->rotation().y;
   b->rotation().z = -a->rotation().z;
-  EXPECT_NEAR(map.RotationAngle(a.get(), b.get()), 0.0, 1e-6);
+  EXPECT_NEAR(Angle(map, a.get(), b.get()), 0.0, 1e-6);
   // A zero quaternion gives a non-finite pose (reported infeasible by the model).
   b->rotation().w = b->rotation().x = b->rotation().y = b->rotation().z = 0.0;
   EXPECT_FALSE(map.ToPose(b.get()).matrix().allFinite());

@@ -18,6 +18,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <pliant/ompl_bridge/gradient_trrt_planner.h>
+#include <pliant/ompl_bridge/motion_sampler.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "pliant_test/test_data.h"
@@ -108,7 +110,7 @@ TEST_F(PandaSoftReach, AFoldedArmSelfCollides) {
   EXPECT_NE(std::find(pairs.begin(), pairs.end(), "panda_link1-panda_link7"), pairs.end());
   EXPECT_NE(std::find(pairs.begin(), pairs.end(), "panda_link2-panda_hand"), pairs.end());
   ob::ScopedState<> s(p.setup->getStateSpace());
-  p.cost->map().FromConfiguration(folded, s.get());
+  p.map->FromConfiguration(folded, s.get());
   EXPECT_TRUE(p.setup->getSpaceInformation()->satisfiesBounds(s.get()));
   EXPECT_FALSE(p.setup->getSpaceInformation()->isValid(s.get()));
   // The zero pose (q4 = 0 is outside its limits): the hand and link7 touch link5 at q6 = 0; kept
@@ -120,23 +122,24 @@ TEST_F(PandaSoftReach, AFoldedArmSelfCollides) {
 TEST_F(PandaSoftReach, LeverArmBoundHoldsOnRandomShortMotions) {
   const RobotProblem p = Make("rrtconnect");
   const ob::SpaceInformationPtr& si = p.setup->getSpaceInformation();
-  const ArticulatedMotionSampler sampler(si.get(), *p.model, p.cost->map());
+  const MotionSampler sampler(si.get(), StateCostModel(p.model, p.map));
   // Revolute joints: the Panda reaches ~1.2 m from joint 1 (bounded by its joint offsets);
   // the finger coordinate drives two prismatic joints (r = 1 each).
-  ASSERT_EQ(sampler.lever_arms().size(), 8u);
+  const std::vector<double>& arms = p.model->lever_arms();
+  ASSERT_EQ(arms.size(), 8u);
   for (int k = 0; k < 7; ++k) {
-    EXPECT_GT(sampler.lever_arms()[k], 0.1) << k;
-    EXPECT_LT(sampler.lever_arms()[k], 1.5) << k;
+    EXPECT_GT(arms[k], 0.1) << k;
+    EXPECT_LT(arms[k], 1.5) << k;
   }
-  EXPECT_EQ(sampler.lever_arms()[7], 2.0);
-  EXPECT_GE(sampler.lever_arms()[0], sampler.lever_arms()[6]);
+  EXPECT_EQ(arms[7], 2.0);
+  EXPECT_GE(arms[0], arms[6]);
   ob::ScopedState<> a(si), b(si);
   model::KinematicData da(*p.tree), db(*p.tree);
   for (int trial = 0; trial < 200; ++trial) {
     a.random();
     b.random();
     si->getStateSpace()->interpolate(a.get(), b.get(), 0.02, b.get());  // short motions
-    const Eigen::VectorXd qa = p.cost->map().ToConfiguration(a.get()), qb = p.cost->map().ToConfiguration(b.get());
+    const Eigen::VectorXd qa = p.map->ToConfiguration(a.get()), qb = p.map->ToConfiguration(b.get());
     model::ForwardKinematics(*p.tree, qa, &da);
     model::ForwardKinematics(*p.tree, qb, &db);
     double moved = 0.0;
@@ -177,6 +180,16 @@ TEST_F(PandaSoftReach, StockTrrtSolvesWithTheWorkObjective) {
   // in 60 s (measured: its temperature collapses after each small uphill step, so the steep final
   // step into the soft block is rarely tried while cold); with 0.5 it solves in ~400 states.
   ExpectSolves(p, "trrt", {{"goal_bias", "0.5"}});
+}
+
+TEST_F(PandaSoftReach, GradientTrrtSolvesThroughTheSeam) {
+  // GradienT-RRT plans for arms through the same cost-model seam as for rigid bodies: the Eq. 3.2
+  // gradient of the arm (point Jacobians) pushes new states, q ⊕ v = q + v.
+  const RobotProblem p = Make("gradienttrrt");
+  EXPECT_EQ(p.objective, ObjectiveKind::kWork);
+  ExpectSolves(p, "gradienttrrt", {{"goal_bias", "0.5"}});
+  const auto* planner = p.setup->getPlanner()->as<GradientTrrtPlanner>();
+  EXPECT_GT(planner->stats().iterations, 0);
 }
 
 }  // namespace

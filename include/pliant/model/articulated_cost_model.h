@@ -12,8 +12,13 @@
 /// an arm's base) are evaluated once at construction, at their pose for the identity base
 /// X_WR; EvaluateState reuses that result whenever the link's pose in the data is bit-for-bit
 /// that pose, so the cached value is exactly what evaluating would give.
+///
+/// It implements the cost-model seam (cost_model.h) with q the tree's coordinates: tangent =
+/// q, Integrate = q + v, and DisplacementBound from per-coordinate lever arms (lever_arms()).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -24,21 +29,20 @@
 #include <pliant/core/error.h>
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/model/articulated_point_body.h>
+#include <pliant/model/cost_model.h>
 #include <pliant/model/forward_kinematics.h>
 #include <pliant/model/kinematic_tree.h>
 
 namespace pliant::model {
 
-/// A contact (deform::PointContact) of one link's body.
-struct LinkContact {
-  int link = 0;                  ///< Index into tree.links().
-  deform::PointContact contact;  ///< Point index into that link's body, p_W, cost, SDF gradient.
-};
-
 /// Cost model of a KinematicTree with per-link point bodies over one environment. Immutable;
 /// every const method is safe from many threads, each passing its own KinematicData.
-class ArticulatedCostModel final {
+class ArticulatedCostModel final : public CostModel {
  public:
+  using CostModel::ComputeContacts;
+  using CostModel::ComputeCostGradient;
+  using CostModel::EvaluateState;
+
   /// Builds the environment's SDF once. @throws std::invalid_argument for null inputs, sizes
   /// that do not match the tree, or what DeformationCostModel rejects.
   ArticulatedCostModel(std::shared_ptr<const KinematicTree> tree, const ArticulatedPointBody& body,
@@ -137,7 +141,86 @@ class ArticulatedCostModel final {
     return m ? &*m : nullptr;
   }
 
+  /// Upper bound r_k (metres per unit of q_k) on how fast any body point moves when coordinate
+  /// k moves, over all configurations: for a revolute joint j driven by q_k, |m_j|·max over
+  /// points p below j of an upper bound on |p − o_j| (the chain of joint offsets |t(X_PJ)| and
+  /// prismatic travels from j down to p's link, plus |p_L|); for a prismatic joint, |m_j|;
+  /// summed over the joints coordinate k drives (m_j: mimic multiplier, 1 otherwise). Since a
+  /// point's velocity is Σ_j q̇_j (ω_j × (p − o_j)) or q̇_j·axis_j, |Δp| <= Σ_k |Δq_k|·r_k along
+  /// any joint-space segment: that sum is DisplacementBound (shortest arc for continuous joints).
+  const std::vector<double>& lever_arms() const { return lever_arms_; }
+
  private:
+  int DoNumPositions() const override { return tree_->num_positions(); }
+  int DoNumVelocities() const override { return tree_->num_positions(); }
+  int DoNumBodies() const override { return tree_->num_links(); }
+  const deform::DeformationCostModel* DoBodyModel(int i) const override { return link_model(i); }
+  void DoBodyPoses(const ConfigurationRef& q, std::vector<Eigen::Isometry3d>* poses) const override {
+    KinematicData data(*tree_);
+    ForwardKinematics(*tree_, q, &data);
+    *poses = std::move(data.X_WL);
+  }
+  deform::StateCost DoEvaluateState(const ConfigurationRef& q) const override {
+    KinematicData data(*tree_);
+    ForwardKinematics(*tree_, q, &data);
+    return EvaluateState(data);
+  }
+  Eigen::VectorXd DoComputeCostGradient(const ConfigurationRef& q) const override {
+    KinematicData data(*tree_);
+    ForwardKinematics(*tree_, q, &data);
+    return ComputeCostGradient(data);
+  }
+  Eigen::VectorXd DoIntegrate(const ConfigurationRef& q, const ConfigurationRef& v) const override { return q + v; }
+  double DoDisplacementBound(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
+    double bound = 0.0;
+    for (int k = 0; k < qa.size(); ++k) {
+      double d = std::abs(qb[k] - qa[k]);
+      if (continuous_[static_cast<std::size_t>(k)]) d = std::min(d, 2.0 * M_PI - d);  // SO(2): the shorter arc
+      bound += d * lever_arms_[static_cast<std::size_t>(k)];
+    }
+    return bound;
+  }
+
+  // Lever arms (see lever_arms()).
+  void ComputeLeverArms() {
+    const KinematicTree& tree = *tree_;
+    auto radius = [&](int l) {
+      const deform::DeformationCostModel* m = link_model(l);
+      return m ? m->body().radius() : 0.0;
+    };
+    // reach[l]: upper bound on |o_l − o_a| for every ancestor joint frame o_a (accumulated from
+    // the root; differences give the bound below a joint), configuration independent.
+    std::vector<double> reach(static_cast<std::size_t>(tree.num_links()), 0.0);
+    for (const Joint& j : tree.joints()) {  // topological: parent before child
+      double travel = 0.0;
+      if (j.type == JointType::kPrismatic)
+        travel = std::abs(j.mimic_multiplier) * std::max(std::abs(j.limits.lower), std::abs(j.limits.upper)) +
+                 std::abs(j.mimic_offset);
+      reach[static_cast<std::size_t>(j.child_link)] =
+          reach[static_cast<std::size_t>(j.parent_link)] + j.X_PJ.translation().norm() + travel;
+    }
+    lever_arms_.assign(static_cast<std::size_t>(tree.num_positions()), 0.0);
+    continuous_.assign(static_cast<std::size_t>(tree.num_positions()), false);
+    for (const Joint& j : tree.joints()) {
+      if (j.q_index < 0) continue;
+      if (j.mimic_source < 0) continuous_[static_cast<std::size_t>(j.q_index)] = j.type == JointType::kContinuous;
+      double r = 1.0;  // prismatic: every point below moves by |Δθ|
+      if (j.type != JointType::kPrismatic) {
+        // Max over links below j of (reach below j's child frame) + link radius.
+        r = 0.0;
+        std::vector<int> stack{j.child_link};
+        const double base = reach[static_cast<std::size_t>(j.child_link)];
+        while (!stack.empty()) {
+          const int l = stack.back();
+          stack.pop_back();
+          r = std::max(r, reach[static_cast<std::size_t>(l)] - base + radius(l));
+          for (int c : tree.link(l).child_joints) stack.push_back(tree.joint(c).child_link);
+        }
+      }
+      lever_arms_[static_cast<std::size_t>(j.q_index)] += std::abs(j.mimic_multiplier) * r;
+    }
+  }
+
   void Init(const deform::DeformationCostModel& environment_model, const ArticulatedPointBody& body) {
     links_.resize(static_cast<std::size_t>(body.num_links()));
     for (int l = 0; l < body.num_links(); ++l)
@@ -153,6 +236,7 @@ class ArticulatedCostModel final {
       const auto& m = links_[static_cast<std::size_t>(l)];
       if (fixed && m) static_links_[static_cast<std::size_t>(l)] = StaticLink{data.X_WL[l], m->EvaluateState(data.X_WL[l])};
     }
+    ComputeLeverArms();
   }
   void CheckData(const KinematicData& data, const char* who) const {
     PLIANT_THROW_UNLESS(static_cast<int>(data.X_WL.size()) == tree_->num_links(),
@@ -169,6 +253,8 @@ class ArticulatedCostModel final {
   std::shared_ptr<const KinematicTree> tree_;
   std::vector<std::optional<deform::DeformationCostModel>> links_;
   std::vector<std::optional<StaticLink>> static_links_;
+  std::vector<double> lever_arms_;
+  std::vector<bool> continuous_;  // coordinate k is a continuous joint (wraps at ±π)
 };
 
 }  // namespace pliant::model

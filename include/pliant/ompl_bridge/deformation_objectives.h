@@ -3,6 +3,7 @@
 /// OMPL optimization objectives from the deformation cost of Phillips-Grafflin 2017: the state
 /// cost c(s) = Σ pair costs (Eq. 3.1, §3.2.2), integrated, as mechanical work for T-RRT, and in
 /// the Pareto-weighted form (1 − p)·length + p·deformation of the thesis' A* (§3.2.3, Alg. 1).
+/// Written once over the cost-model seam (StateCostModel): rigid bodies and arms alike.
 ///
 /// Every motion is evaluated at the sub-states of MotionSampler (the grid resolution), the same
 /// states the DeformationMotionValidator checks. An infeasible state anywhere on a motion gives
@@ -30,10 +31,14 @@ namespace pliant::ompl_bridge {
 class DeformationIntegralObjective final : public ompl::base::StateCostIntegralObjective {
  public:
   /// @param resolution sampling step (metres), 0 = grid resolution.
-  /// @throws std::invalid_argument for null inputs, an incompatible space or a bad resolution.
+  /// @throws std::invalid_argument for a null si, an incompatible space or a bad resolution.
+  DeformationIntegralObjective(const ompl::base::SpaceInformationPtr& si, StateCostModel cost,
+                               double resolution = 0.0);
+  /// A rigid body: StateCostModel(model, map).
   DeformationIntegralObjective(const ompl::base::SpaceInformationPtr& si,
                                std::shared_ptr<const deform::DeformationCostModel> model, const RigidBodyStateMap& map,
-                               double resolution = 0.0);
+                               double resolution = 0.0)
+      : DeformationIntegralObjective(si, StateCostModel(std::move(model), map), resolution) {}
 
   /// c(s), or infiniteCost() if s is infeasible.
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
@@ -44,7 +49,6 @@ class DeformationIntegralObjective final : public ompl::base::StateCostIntegralO
   const MotionSampler& sampler() const { return sampler_; }
 
  private:
-  std::shared_ptr<const deform::DeformationCostModel> model_;
   MotionSampler sampler_;
 };
 
@@ -56,18 +60,22 @@ class DeformationIntegralObjective final : public ompl::base::StateCostIntegralO
 /// Why not the integral: OMPL 1.5.2's T-RRT transition test treats motionCost(near, new) as
 /// the uphill cost increment and accepts only Δ < T·ln 2; an integral is positive on every
 /// edge, so every extension looks uphill, the temperature never settles and T-RRT stalls
-/// (measured, research/ompl.md §1.5, §6.6). OMPL's MechanicalWorkOptimizationObjective uses the
+/// (measured; docs/decisions.md). OMPL's MechanicalWorkOptimizationObjective uses the
 /// endpoints only, so a long edge over a ridge would cost nothing; this one interpolates.
 /// The cost is asymmetric (downhill is free): isSymmetric() is false, so RRT* rewiring does not
 /// reuse a → b costs for b → a.
 class DeformationWorkObjective final : public ompl::base::MechanicalWorkOptimizationObjective {
  public:
   /// @param path_length_weight w >= 0 (OMPL's default 1e-5); @param resolution as above.
-  /// @throws std::invalid_argument for null inputs, an incompatible space, w < 0 or non-finite,
+  /// @throws std::invalid_argument for a null si, an incompatible space, w < 0 or non-finite,
   ///         or a bad resolution.
+  DeformationWorkObjective(const ompl::base::SpaceInformationPtr& si, StateCostModel cost,
+                           double path_length_weight = 1e-5, double resolution = 0.0);
+  /// A rigid body: StateCostModel(model, map).
   DeformationWorkObjective(const ompl::base::SpaceInformationPtr& si,
                            std::shared_ptr<const deform::DeformationCostModel> model, const RigidBodyStateMap& map,
-                           double path_length_weight = 1e-5, double resolution = 0.0);
+                           double path_length_weight = 1e-5, double resolution = 0.0)
+      : DeformationWorkObjective(si, StateCostModel(std::move(model), map), path_length_weight, resolution) {}
 
   /// c(s), or infiniteCost() if s is infeasible.
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
@@ -80,26 +88,31 @@ class DeformationWorkObjective final : public ompl::base::MechanicalWorkOptimiza
   const MotionSampler& sampler() const { return sampler_; }
 
  private:
-  std::shared_ptr<const deform::DeformationCostModel> model_;
   MotionSampler sampler_;
 };
 
 /// The Pareto-weighted objective (1 − p)·length + p·deformation (thesis §3.2.3).
 ///
 /// stateCost(s) = p·c(s). motionCost(a, b) = (1 − p)·si->distance(a, b) + p·D(a, b), where D is
-/// deform::EvaluatePathCost over the MotionSampler poses with charge_first_state = false (a's
-/// cost was paid by the motion that reached a): kPerState sums the costs of the sub-states after
-/// a; kSweptOnce charges each environment cell once per motion. motionCostHeuristic(a, b) =
-/// (1 − p)·distance (admissible: D >= 0). The cost is symmetric only for p = 0.
+/// model::CostModel::EvaluatePathCost over the MotionSampler configurations with
+/// charge_first_state = false (a's cost was paid by the motion that reached a): kPerState sums
+/// the costs of the sub-states after a; kSweptOnce charges each environment cell once per
+/// motion. motionCostHeuristic(a, b) = (1 − p)·distance (admissible: D >= 0). The cost is
+/// symmetric only for p = 0.
 class WeightedDeformationObjective final : public ompl::base::OptimizationObjective {
  public:
   /// @param p Pareto weight in [0, 1]; @param variant path-cost variant; @param resolution as above.
-  /// @throws std::invalid_argument for null inputs, an incompatible space, p outside [0, 1]
+  /// @throws std::invalid_argument for a null si, an incompatible space, p outside [0, 1]
   ///         or a bad resolution.
+  WeightedDeformationObjective(const ompl::base::SpaceInformationPtr& si, StateCostModel cost, double p,
+                               deform::PathCostVariant variant = deform::PathCostVariant::kPerState,
+                               double resolution = 0.0);
+  /// A rigid body: StateCostModel(model, map).
   WeightedDeformationObjective(const ompl::base::SpaceInformationPtr& si,
                                std::shared_ptr<const deform::DeformationCostModel> model, const RigidBodyStateMap& map,
                                double p, deform::PathCostVariant variant = deform::PathCostVariant::kPerState,
-                               double resolution = 0.0);
+                               double resolution = 0.0)
+      : WeightedDeformationObjective(si, StateCostModel(std::move(model), map), p, variant, resolution) {}
 
   /// p·c(s), or infiniteCost() if s is infeasible.
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
@@ -118,7 +131,6 @@ class WeightedDeformationObjective final : public ompl::base::OptimizationObject
   const MotionSampler& sampler() const { return sampler_; }
 
  private:
-  std::shared_ptr<const deform::DeformationCostModel> model_;
   MotionSampler sampler_;
   double p_;
   deform::PathCostVariant variant_;

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include <pliant/model/kinematic_tree.h>
+#include <pliant/ompl_bridge/state_map.h>
 
 namespace pliant::ompl_bridge {
 
@@ -26,25 +27,24 @@ namespace pliant::ompl_bridge {
 ompl::base::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree);
 
 /// Converts states of MakeJointStateSpace(tree) to q and back. Immutable; thread-safe.
-class JointStateMap final {
+class JointStateMap final : public StateMap {
  public:
   /// @throws std::invalid_argument if the tree has no coordinates.
   explicit JointStateMap(const model::KinematicTree& tree);
 
+  using StateMap::ToConfiguration;
   /// Writes the state's configuration into *q (resized to n). SO(2) values are in [−π, π).
-  void ToConfiguration(const ompl::base::State* state, Eigen::VectorXd* q) const;
-  /// The state's configuration.
-  Eigen::VectorXd ToConfiguration(const ompl::base::State* state) const;
+  void ToConfiguration(const ompl::base::State* state, Eigen::VectorXd* q) const override;
   /// Writes q into `state`; continuous coordinates are wrapped into [−π, π).
   /// @throws std::invalid_argument if q has the wrong size.
-  void FromConfiguration(const Eigen::VectorXd& q, ompl::base::State* state) const;
+  void FromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q, ompl::base::State* state) const override;
 
   /// @throws std::invalid_argument unless `space` has the layout MakeJointStateSpace builds
   ///         for this map's tree (naming both).
-  void CheckCompatible(const ompl::base::StateSpace& space) const;
+  void CheckCompatible(const ompl::base::StateSpace& space) const override;
 
   /// Dimension n of q.
-  int num_positions() const { return static_cast<int>(slots_.size()); }
+  int num_positions() const override { return static_cast<int>(slots_.size()); }
   /// True if coordinate k is a continuous joint (an SO(2) component).
   bool is_continuous(int k) const { return slots_[static_cast<std::size_t>(k)].so2 >= 0; }
 

@@ -10,7 +10,9 @@
 #include <ompl/base/State.h>
 #include <ompl/base/StateSpace.h>
 
+#include <pliant/model/rigid_body_pose_map.h>
 #include <pliant/model/rigid_body_space.h>
+#include <pliant/ompl_bridge/state_map.h>
 
 namespace pliant::ompl_bridge {
 
@@ -24,7 +26,9 @@ using model::ToString;
 /// @throws std::invalid_argument if a used bound is not finite or min >= max (naming the axis).
 ompl::base::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds);
 
-/// Converts states of a MakeRigidBodyStateSpace space to body poses and back.
+/// Converts states of a MakeRigidBodyStateSpace space to configurations (the coordinates of
+/// model::RigidBodyPoseMap: R^3 (x, y, z), SE(2) (x, y, yaw), SE(3) (x, y, z, qx, qy, qz, qw))
+/// and body poses, and back.
 ///
 /// - R^3: X_WB = (x, y, z) with the fixed orientation R_WB.
 /// - SE(2): X_WB = Translation(x, y, plane_z) · Rz(yaw).
@@ -32,7 +36,7 @@ ompl::base::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Ei
 ///   gives a non-finite pose, which the cost model reports as infeasible).
 ///
 /// Immutable; safe to share between threads.
-class RigidBodyStateMap final {
+class RigidBodyStateMap final : public StateMap {
  public:
   /// @param space kind of the state space; @param plane_z height of the SE(2) plane (metres);
   /// @param fixed_orientation R_WB used for R^3 (normalised here).
@@ -40,31 +44,31 @@ class RigidBodyStateMap final {
   explicit RigidBodyStateMap(RigidBodySpace space, double plane_z = 0.0,
                              const Eigen::Quaterniond& fixed_orientation = Eigen::Quaterniond::Identity());
 
+  using StateMap::ToConfiguration;
+  int num_positions() const override { return pose_map_.num_positions(); }
+  void ToConfiguration(const ompl::base::State* state, Eigen::VectorXd* q) const override;
+  void FromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q, ompl::base::State* state) const override;
+  /// @throws std::invalid_argument unless `space` is what MakeRigidBodyStateSpace builds for
+  ///         space() (RealVectorStateSpace of dimension 3, SE2StateSpace, SE3StateSpace).
+  void CheckCompatible(const ompl::base::StateSpace& space) const override;
+
   /// X_WB of `state` (a state of a space of kind space()).
   Eigen::Isometry3d ToPose(const ompl::base::State* state) const;
   /// Writes X_WB into `state`: R^3 drops the orientation, SE(2) drops z and keeps the yaw of
   /// the body x axis projected on the plane, SE(3) keeps everything.
   void FromPose(const Eigen::Isometry3d& X_WB, ompl::base::State* state) const;
 
-  /// Angle (radians) of the rotation R_W(a)^T R_W(b) between two states (0 for R^3; the
-  /// shortest yaw difference for SE(2); 2·acos|⟨q_a, q_b⟩| for SE(3)).
-  double RotationAngle(const ompl::base::State* a, const ompl::base::State* b) const;
-
-  /// @throws std::invalid_argument unless `space` is what MakeRigidBodyStateSpace builds for
-  ///         space() (RealVectorStateSpace of dimension 3, SE2StateSpace, SE3StateSpace).
-  void CheckCompatible(const ompl::base::StateSpace& space) const;
-
   /// Kind of state space.
-  RigidBodySpace space() const { return space_; }
+  RigidBodySpace space() const { return pose_map_.space(); }
   /// Height of the SE(2) plane.
-  double plane_z() const { return plane_z_; }
+  double plane_z() const { return pose_map_.plane_z(); }
   /// Orientation used for R^3.
-  const Eigen::Quaterniond& fixed_orientation() const { return fixed_orientation_; }
+  const Eigen::Quaterniond& fixed_orientation() const { return pose_map_.fixed_orientation(); }
+  /// The configuration ↔ pose map.
+  const model::RigidBodyPoseMap& pose_map() const { return pose_map_; }
 
  private:
-  RigidBodySpace space_;
-  double plane_z_;
-  Eigen::Quaterniond fixed_orientation_;
+  model::RigidBodyPoseMap pose_map_;
 };
 
 }  // namespace pliant::ompl_bridge

@@ -12,11 +12,12 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 
-#include <pliant/collision/hybrid_checker.h>
+#include <pliant/collision/hybrid_cost_model.h>
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/deform/path_cost.h>
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
+#include <pliant/ompl_bridge/state_cost_model.h>
 
 namespace pliant::ompl_bridge {
 
@@ -37,7 +38,7 @@ ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_na
 
 /// How a scenario with a robot and a world mesh checks its rigid parts.
 enum class RigidCheck {
-  kExact,  ///< collision::HybridChecker: FCL mesh–mesh for rigid parts, the grid holds soft parts only.
+  kExact,  ///< collision::HybridCostModel: FCL mesh–mesh for rigid parts, the grid holds soft parts only.
   kVoxel,  ///< Every part in the voxel grid (DeformationValidityChecker), as for shape scenarios.
 };
 
@@ -56,24 +57,25 @@ struct DeformationProblem {
   RigidBodyStateMap map;                                      ///< OMPL state ↔ body pose.
   std::shared_ptr<ompl::geometric::SimpleSetup> setup;        ///< Space, checker, validator, objective, start, goal.
   ObjectiveKind objective = ObjectiveKind::kWeighted;         ///< The objective installed.
-  /// Set iff the hybrid checker is installed (RigidCheck::kExact with meshes); `model` then
-  /// holds the deformable parts only.
-  std::shared_ptr<const collision::HybridChecker> hybrid;
+  /// Set iff the hybrid cost model is the validity checker's (RigidCheck::kExact with meshes);
+  /// `model` then holds the deformable parts only.
+  std::shared_ptr<const collision::HybridCostModel> hybrid;
+  /// The cost model the validity checker uses: `hybrid` if set, else `model` as a rigid body.
+  StateCostModel checked() const;
 };
 
 /// Builds the cost model from the scenario (io::BuildEnvironment/BuildBody, the grid's
 /// out-of-bounds policy) and the OMPL problem around it. With a robot and a world mesh and
-/// RigidCheck::kExact, installs a HybridValidityChecker instead (rigid parts by FCL). `[problem]` OMPL context keys
+/// RigidCheck::kExact, the validity checker uses a collision::HybridCostModel (rigid parts by FCL). `[problem]` OMPL context keys
 /// (longest_valid_segment_fraction, …) are applied to the SpaceInformation.
 /// @throws std::invalid_argument / io::ConfigError for unusable scenarios (start or goal
 ///         infeasible, unknown context keys, bad p).
 DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options);
 
-/// Deformation objective of `kind` (not kAuto) over `model`.
+/// Deformation objective of `kind` (not kAuto) over `cost` (rigid bodies and arms alike).
 ompl::base::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind,
                                                               const ompl::base::SpaceInformationPtr& si,
-                                                              std::shared_ptr<const deform::DeformationCostModel> model,
-                                                              const RigidBodyStateMap& map, double p,
+                                                              const StateCostModel& cost, double p,
                                                               deform::PathCostVariant variant);
 
 /// A solution path measured by pliant's kernel.

@@ -6,7 +6,7 @@
 /// centres with priority f = (1−p)·(g_len + h) + p·g_def, p ∈ [0, 1] the "Pareto weight",
 /// g_len the path length, h the Euclidean distance to the goal and g_def the sum of the state
 /// costs (§3.2.2, Eq. 3.1 summed over the body) of every state on the path, start and goal
-/// included (the per-state path cost of research notes §1.4). Infeasible states are never
+/// included (deform::PathCostVariant::kPerState, the ICRA 2014 variant). Infeasible states are never
 /// entered.
 ///
 /// Units. Lengths inside the objective are measured in cells (one face step = 1), as in the

@@ -6,9 +6,10 @@
 /// 26(4), 2010) in which a new state that pays for deformation is moved along the gradient of
 /// Eq. 3.2 — each contact point's workspace SDF gradient, weighted by its cost, mapped through
 /// the point's Jacobian — before the transition test sees it. The thesis gives only this outline
-/// (research notes algorithms.md §1.7); every choice below beyond it is ours:
+/// (no pseudo-code); every choice below beyond it is ours, and the experiments behind them are in
+/// docs/decisions.md:
 ///
-/// Iteration (the OMPL 1.5.2 og::TRRT loop, research notes ompl.md §1.5, plus step 4):
+/// Iteration (the loop of OMPL 1.5.2's og::TRRT::solve, plus step 4):
 ///  1. sample: with probability goal_bias a goal sample (if the space can sample the goal),
 ///     else a uniform sample;
 ///  2. nearest tree node q_near (RrtTree, any NearestNeighborIndex);
@@ -20,14 +21,9 @@
 ///     [ours] An extension toward a goal sample is not pushed unless push_goal_extensions is
 ///     set: it is T-RRT's greedy step along the line to the goal, which has to cross whatever
 ///     material lies on it, and the push (mostly back out of that material) would only move it
-///     off the line. Why pushing the other extensions helps: they stay at zero cost, so the
-///     tree's worst cost and with it T-RRT's cooling stay small, and the goal steps still pass
-///     the transition test. Measured on data/scenarios/cube_wall.cfg: with goal steps pushed
-///     too, the chain to the goal picked up 1e-5 m / 3e-4 rad of gradient noise (asymmetric
-///     contact sets of body points lying on cell faces) and the swept deformation cost of the
-///     path doubled (128 vs 64) at the same work; without, 64 as stock T-RRT. (Pushing only
-///     extensions the transition test would refuse found zero-cost paths through the larger
-///     hole but took 20–60 s, slower than T-RRT: tried and dropped.)
+///     off the line. Pushing the other extensions keeps them at zero cost, so the tree's worst
+///     cost and with it T-RRT's cooling stay small, and the goal steps still pass the
+///     transition test.
 ///  5. motion check q_near → q_new; 6. minimum-expansion control on d(q_near, q_new);
 ///  7. transition test on MotionCost(q_near, q_new) against the tree's best/worst state costs;
 ///  8. add the node (payload: its state cost); update best/worst; stop at the first node that

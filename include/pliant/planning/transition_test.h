@@ -5,7 +5,7 @@
 ///
 /// Jaillet, Cortés, Siméon, "Sampling-based path planning on configuration-space costmaps",
 /// IEEE TRO 26(4), 2010 (T-RRT), with the temperature adaptation of Devaurs, Siméon, Cortés,
-/// ICRA 2013, as rewritten in OMPL (research notes ompl.md §1.5). OMPL 1.5.2's rule, which this
+/// ICRA 2013, as rewritten in OMPL 1.5.2's og::TRRT::transitionTest. OMPL 1.5.2's rule, which this
 /// file reproduces value for value:
 ///
 ///   reject if !(c < cost_threshold)

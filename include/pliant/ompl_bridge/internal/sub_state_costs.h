@@ -5,7 +5,7 @@
 /// integrated, as T-RRT's mechanical work, or summed per state, §3.2.3). Not API.
 ///
 /// A Sampler is anything with `bool VisitSubStates(a, b, visit)` calling visit(k, n, state)
-/// for k = 0 .. n (MotionSampler, ArticulatedMotionSampler); a StateCost maps a state to c(s)
+/// for k = 0 .. n (MotionSampler); a StateCost maps a state to c(s)
 /// or +inf if infeasible. Every accumulator returns nullopt as soon as a sub-state is infeasible.
 #pragma once
 
@@ -69,21 +69,6 @@ std::optional<double> PositiveIncrements(const Sampler& sampler, const ompl::bas
     return true;
   });
   return feasible ? std::optional<double>(work) : std::nullopt;
-}
-
-/// Σ_{k >= 1} c_k: the per-state deformation of a motion, a's own cost not charged.
-template <typename Sampler, typename StateCost>
-std::optional<double> SumAfterFirst(const Sampler& sampler, const ompl::base::State* a, const ompl::base::State* b,
-                                    StateCost&& cost) {
-  double total = 0.0;
-  const bool feasible = sampler.VisitSubStates(a, b, [&](unsigned k, unsigned, const ompl::base::State* s) {
-    if (k == 0) return true;
-    const double c = cost(s);
-    if (std::isinf(c)) return false;
-    total += c;
-    return true;
-  });
-  return feasible ? std::optional<double>(total) : std::nullopt;
 }
 
 /// OMPL's checkMotion contract over the sub-states: s1 is not checked, the others are with

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// ArticulatedValidityChecker with the exact rigid check, through the folding-arm robot scenario
+/// DeformationValidityChecker over an arm's collision::HybridCostModel (the exact rigid check),
+/// through the folding-arm robot scenario
 /// (test/data/scenarios/folding_arm.cfg): self-collision and rigid-shape collision make states
 /// and motions invalid, stock RRTConnect never returns a path with a colliding sample, and a
 /// start or goal in collision is rejected naming the pair.
-#include <pliant/ompl_bridge/articulated_validity_checker.h>
+#include <pliant/ompl_bridge/deformation_validity_checker.h>
 
 #include <cmath>
 #include <string>
@@ -35,7 +36,7 @@ RobotProblem Make(const std::vector<std::string>& overrides = {}) {
 
 bool Valid(const RobotProblem& p, const Eigen::VectorXd& q) {
   ob::ScopedState<> s(p.setup->getStateSpace());
-  p.cost->map().FromConfiguration(q, s.get());
+  p.map->FromConfiguration(q, s.get());
   return p.setup->getSpaceInformation()->isValid(s.get());
 }
 
@@ -45,15 +46,17 @@ bool RigidCollides(const RobotProblem& p, const Eigen::VectorXd& q) {
   return p.rigid->Collides(data.X_WL);
 }
 
-TEST(ArticulatedValidityChecker, RejectsSelfAndRigidShapeCollisions) {
+TEST(RobotValidity, RejectsSelfAndRigidShapeCollisions) {
   const RobotProblem p = Make();
   ASSERT_NE(p.rigid, nullptr);
   EXPECT_EQ(p.rigid->self_pairs().size(), 5u);
   EXPECT_EQ(p.rigid->num_environment_triangles(), 12u);  // the post; the soft pad stays in the grid
   const auto* checker =
-      dynamic_cast<const ArticulatedValidityChecker*>(p.setup->getSpaceInformation()->getStateValidityChecker().get());
+      dynamic_cast<const DeformationValidityChecker*>(p.setup->getSpaceInformation()->getStateValidityChecker().get());
   ASSERT_NE(checker, nullptr);
-  EXPECT_EQ(checker->rigid(), p.rigid.get());
+  ASSERT_NE(p.hybrid, nullptr);
+  EXPECT_EQ(&checker->cost().model(), p.hybrid.get());
+  EXPECT_EQ(p.hybrid->articulated_checker(), p.rigid.get());
   EXPECT_TRUE(Valid(p, Eigen::Vector4d(0, 0, 0, 0)));
   EXPECT_FALSE(Valid(p, Eigen::Vector4d(0, 2.84, 2.84, 0)));          // l1 - l3
   EXPECT_FALSE(Valid(p, Eigen::Vector4d(-3 * M_PI / 4, 0, 0, 0)));    // l3 - post
@@ -69,12 +72,12 @@ TEST(ArticulatedValidityChecker, RejectsSelfAndRigidShapeCollisions) {
   EXPECT_FALSE(Valid(voxel, Eigen::Vector4d(-3 * M_PI / 4, 0, 0, 0)));
 }
 
-TEST(ArticulatedValidityChecker, TheDirectMotionFoldsThroughItself) {
+TEST(RobotValidity, TheDirectMotionFoldsThroughItself) {
   const RobotProblem p = Make();
   const ob::SpaceInformationPtr& si = p.setup->getSpaceInformation();
   const ob::State* start = p.setup->getProblemDefinition()->getStartState(0);
   ob::ScopedState<> goal(si);
-  p.cost->map().FromConfiguration(Eigen::Vector4d(0, 1.2, 2.5, 0), goal.get());  // the scenario's goal
+  p.map->FromConfiguration(Eigen::Vector4d(0, 1.2, 2.5, 0), goal.get());  // the scenario's goal
   EXPECT_TRUE(si->isValid(start));
   EXPECT_TRUE(si->isValid(goal.get()));
   EXPECT_FALSE(si->checkMotion(start, goal.get()));
@@ -82,7 +85,7 @@ TEST(ArticulatedValidityChecker, TheDirectMotionFoldsThroughItself) {
   EXPECT_TRUE(off.setup->getSpaceInformation()->checkMotion(start, goal.get()));
 }
 
-TEST(ArticulatedValidityChecker, RrtConnectNeverReturnsASelfCollidingPath) {
+TEST(RobotValidity, RrtConnectNeverReturnsASelfCollidingPath) {
   ompl::RNG::setSeed(11);
   const RobotProblem p = Make();
   og::SimpleSetup& setup = *p.setup;
@@ -105,7 +108,7 @@ TEST(ArticulatedValidityChecker, RrtConnectNeverReturnsASelfCollidingPath) {
   }
 }
 
-TEST(ArticulatedValidityChecker, StartOrGoalInCollisionIsRejectedNamingThePair) {
+TEST(RobotValidity, StartOrGoalInCollisionIsRejectedNamingThePair) {
   PLIANT_EXPECT_INVALID_ARGUMENT(Make({"problem:start.q=0 2.84 2.84 0"}),
                                  kScenario + ": start.q is in collision: l1 touches l3 (exact self-collision check; if "
                                              "these links may touch, list them in [pliant.robot] self_collision.ignore)");
@@ -115,15 +118,15 @@ TEST(ArticulatedValidityChecker, StartOrGoalInCollisionIsRejectedNamingThePair) 
                                              "rigid shapes)");
 }
 
-TEST(ArticulatedValidityChecker, RejectsACheckerForAnotherTree) {
+TEST(RobotValidity, RejectsACheckerForAnotherTree) {
   const RobotProblem p = Make();
   model::KinematicTreeBuilder b("one_link");
   b.AddLink("only");
   const model::KinematicTree other = b.Build();
   auto rigid = std::make_shared<const collision::ArticulatedCollisionChecker>(
       other, std::vector<model::TriangleMesh>(1), model::TriangleMesh{});
-  PLIANT_EXPECT_INVALID_ARGUMENT(ArticulatedValidityChecker(p.setup->getSpaceInformation(), *p.cost, rigid),
-                                 "the rigid checker has 1 links, tree 'folding_arm' has 7");
+  PLIANT_EXPECT_INVALID_ARGUMENT(collision::HybridCostModel(p.model, rigid),
+                                 "the rigid checker has 1 links, the soft model 7 bodies");
 }
 
 }  // namespace
