@@ -72,7 +72,7 @@ int main() {
   auto planner = std::make_shared<ompl_bridge::GradientTrrtPlanner>(si, cost);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  if (planner->solve(10.0) != ob::PlannerStatus::EXACT_SOLUTION) {
+  if (planner->solve(ob::timedPlannerTerminationCondition(10.0)) != ob::PlannerStatus::EXACT_SOLUTION) {
     std::cout << "no exact solution in 10 s\n";
     return 1;
   }

@@ -187,7 +187,9 @@ TEST_P(CostModelConformance, StateCostAgreesWithPathCostsAndContacts) {
     for (deform::PathCostVariant v : {deform::PathCostVariant::kPerState, deform::PathCostVariant::kSweptOnce}) {
       const deform::PathCost single = m.EvaluatePathCost({q}, v);
       EXPECT_EQ(single.feasible, c.feasible) << "variant " << static_cast<int>(v);
-      if (c.feasible) EXPECT_NEAR(single.cost, c.cost, 1e-6 * (1.0 + c.cost)) << "variant " << static_cast<int>(v);
+      if (c.feasible) {
+        EXPECT_NEAR(single.cost, c.cost, 1e-6 * (1.0 + c.cost)) << "variant " << static_cast<int>(v);
+      }
       EXPECT_EQ(m.EvaluatePathCost({q}, v, /*charge_first_state=*/false).cost, 0.0);
     }
     if (!c.feasible) continue;
@@ -204,7 +206,9 @@ TEST_P(CostModelConformance, StateCostAgreesWithPathCostsAndContacts) {
     EXPECT_NEAR(contact_cost, c.cost, 1e-6 * (1.0 + c.cost));
     const Eigen::VectorXd g = m.ComputeCostGradient(q);
     EXPECT_TRUE(g.allFinite());
-    if (c.cost == 0.0 && m.ComputeContacts(q).empty()) EXPECT_TRUE(g.isZero(0.0));
+    if (c.cost == 0.0 && m.ComputeContacts(q).empty()) {
+      EXPECT_TRUE(g.isZero(0.0));
+    }
     if (c.cost > 0.0) ++paying;
   }
   EXPECT_GT(feasible, 0) << "the sampled configurations should include feasible ones";
@@ -235,8 +239,12 @@ TEST_P(CostModelConformance, LargeClearanceMeansNoCost) {
   const double margin = 2.0 * std::sqrt(3.0) * m.resolution();
   for (const Eigen::VectorXd& q : Configurations(60)) {
     const deform::StateCost c = m.EvaluateState(q);
-    if (c.feasible && m.Clearance(q) > margin) EXPECT_EQ(c.cost, 0.0);
-    if (c.feasible && c.cost > 0.0) EXPECT_LE(m.Clearance(q), margin);
+    if (c.feasible && m.Clearance(q) > margin) {
+      EXPECT_EQ(c.cost, 0.0);
+    }
+    if (c.feasible && c.cost > 0.0) {
+      EXPECT_LE(m.Clearance(q), margin);
+    }
   }
 }
 
@@ -328,8 +336,8 @@ TEST_P(CostModelConformance, ObjectivesAreTheirFormulasAndInfiniteExactlyWhenInf
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryCostModel, CostModelConformance, ::testing::Range(0, static_cast<int>(Cases().size())),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                           return Cases()[static_cast<std::size_t>(info.param)].first;
+                         [](const ::testing::TestParamInfo<int>& param_info) {
+                           return Cases()[static_cast<std::size_t>(param_info.param)].first;
                          });
 
 }  // namespace

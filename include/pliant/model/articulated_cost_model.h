@@ -77,35 +77,17 @@ class ArticulatedCostModel final : public CostModel {
   /// are lower bounds for an infeasible state (as for a rigid body).
   deform::StateCost EvaluateState(const KinematicData& data) const {
     CheckData(data, "EvaluateState");
-    deform::StateCost total;
-    for (std::size_t l = 0; l < links_.size(); ++l) {
-      if (!links_[l]) continue;
-      const StaticLink* fixed = static_links_[l] ? &*static_links_[l] : nullptr;
-      const deform::StateCost c = fixed && fixed->X_WL.matrix() == data.X_WL[l].matrix()
-                                      ? fixed->cost
-                                      : links_[l]->EvaluateState(data.X_WL[l]);
-      total.num_infeasible_points += c.num_infeasible_points;
-      total.num_out_of_bounds_points += c.num_out_of_bounds_points;
-      if (!c.feasible) {
-        total.feasible = false;
-        total.cost = 0.0;
-        return total;
-      }
-      total.cost += c.cost;
-    }
-    return total;
+    return SumBodyCosts(data.X_WL, [&](int l, const Eigen::Isometry3d& X_WL) {
+      const auto& fixed = static_links_[static_cast<std::size_t>(l)];
+      if (fixed && fixed->X_WL.matrix() == X_WL.matrix()) return fixed->cost;
+      return links_[static_cast<std::size_t>(l)]->EvaluateState(X_WL);
+    });
   }
 
   /// Contacts of every link at the configuration of `data` (see DeformationCostModel::ComputeContacts).
   std::vector<LinkContact> ComputeContacts(const KinematicData& data) const {
     CheckData(data, "ComputeContacts");
-    std::vector<LinkContact> contacts;
-    for (std::size_t l = 0; l < links_.size(); ++l) {
-      if (!links_[l]) continue;
-      for (deform::PointContact& c : links_[l]->ComputeContacts(data.X_WL[l]))
-        contacts.push_back(LinkContact{static_cast<int>(l), std::move(c)});
-    }
-    return contacts;
+    return ContactsAt(data.X_WL);
   }
 
   /// The surrogate whose gradient is Eq. 3.2: Σ over links of

@@ -21,8 +21,12 @@ inline std::vector<LinkContact> CostModel::ComputeContacts(const ConfigurationRe
   CheckConfiguration(q, "ComputeContacts");
   std::vector<Eigen::Isometry3d> poses;
   DoBodyPoses(q, &poses);
+  return ContactsAt(poses);
+}
+
+inline std::vector<LinkContact> CostModel::ContactsAt(const std::vector<Eigen::Isometry3d>& poses) const {
   std::vector<LinkContact> contacts;
-  for (int i = 0; i < num_bodies(); ++i)
+  for (int i = 0, n = static_cast<int>(poses.size()); i < n; ++i)
     if (const deform::DeformationCostModel* m = DoBodyModel(i))
       for (deform::PointContact& c : m->ComputeContacts(poses[static_cast<std::size_t>(i)]))
         contacts.push_back(LinkContact{i, std::move(c)});
@@ -32,21 +36,7 @@ inline std::vector<LinkContact> CostModel::ComputeContacts(const ConfigurationRe
 inline deform::StateCost CostModel::DoEvaluateState(const ConfigurationRef& q) const {
   std::vector<Eigen::Isometry3d> poses;
   DoBodyPoses(q, &poses);
-  deform::StateCost total;
-  for (int i = 0; i < num_bodies(); ++i) {
-    const deform::DeformationCostModel* m = DoBodyModel(i);
-    if (m == nullptr) continue;
-    const deform::StateCost c = m->EvaluateState(poses[static_cast<std::size_t>(i)]);
-    total.num_infeasible_points += c.num_infeasible_points;
-    total.num_out_of_bounds_points += c.num_out_of_bounds_points;
-    if (!c.feasible) {
-      total.feasible = false;
-      total.cost = 0.0;
-      return total;
-    }
-    total.cost += c.cost;
-  }
-  return total;
+  return SumBodyCosts(poses, [&](int i, const Eigen::Isometry3d& X) { return DoBodyModel(i)->EvaluateState(X); });
 }
 
 inline double CostModel::DoClearance(const ConfigurationRef& q) const {

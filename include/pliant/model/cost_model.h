@@ -159,6 +159,29 @@ class CostModel {
   virtual deform::PathCost DoEvaluatePathCost(const std::vector<Eigen::VectorXd>& path,
                                               deform::PathCostVariant variant, bool charge_first_state) const;
 
+  /// Σ over the bodies with points of evaluate(i, poses[i]) (a deform::StateCost), stopping at
+  /// the first infeasible one: cost 0 and the counts so far (lower bounds) then.
+  template <typename Evaluate>
+  deform::StateCost SumBodyCosts(const std::vector<Eigen::Isometry3d>& poses, Evaluate&& evaluate) const {
+    deform::StateCost total;
+    for (int i = 0, n = static_cast<int>(poses.size()); i < n; ++i) {
+      if (DoBodyModel(i) == nullptr) continue;
+      const deform::StateCost c = evaluate(i, poses[static_cast<std::size_t>(i)]);
+      total.num_infeasible_points += c.num_infeasible_points;
+      total.num_out_of_bounds_points += c.num_out_of_bounds_points;
+      if (!c.feasible) {
+        total.feasible = false;
+        total.cost = 0.0;
+        return total;
+      }
+      total.cost += c.cost;
+    }
+    return total;
+  }
+
+  /// Contacts of every body at `poses` (one per body), body by body.
+  std::vector<LinkContact> ContactsAt(const std::vector<Eigen::Isometry3d>& poses) const;
+
   /// @throws std::invalid_argument unless q has num_positions() coordinates.
   void CheckConfiguration(const ConfigurationRef& q, const char* who) const {
     PLIANT_THROW_UNLESS(q.size() == num_positions(), "CostModel::" << who << ": configuration has " << q.size()
