@@ -32,7 +32,8 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 find_package(Threads REQUIRED)
 
-# pliant::pliant — header-only layers core .. learning (Eigen only).
+# pliant::pliant — the header-mostly layers core .. learning (Eigen only): their headers plus
+# pliant::core, the compiled non-template code (src/deform/CMakeLists.txt).
 add_library(pliant INTERFACE)
 add_library(pliant::pliant ALIAS pliant)
 target_compile_features(pliant INTERFACE cxx_std_17)
@@ -52,6 +53,37 @@ if(PLIANT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(PLIANT_SANITIZE=1)  # e.g. no RLIMIT_AS (ASan's shadow), longer test time caps
 endif()
+
+# pliant::core — the compiled, non-template part of the layers core .. planning (docs/architecture.md
+# "Compiled core"): the EDT driver; DeformationCostModel's construction, contacts, broad phase and
+# state-cost loops (the hot per-point kernels are always-inline templates instantiated here);
+# path costs; calibration. Templates stay in the headers. pliant::pliant links it, so users still
+# link only pliant::pliant. Defined after the sanitizer flags, which it must get too.
+add_library(pliant_core
+  src/grid/distance_transform.cc
+  src/grid/grid_geometry.cc
+  src/grid/signed_distance_field.cc
+  src/deform/body_sphere_tree.cc
+  src/deform/calibration.cc
+  src/deform/cell_transform.cc
+  src/deform/clearance_field.cc
+  src/deform/deformation_cost_model.cc
+  src/deform/material_shape.cc
+  src/deform/path_cost.cc
+  src/deform/point_body.cc
+  src/deform/state_cost_kernel.cc
+  # Only its target("avx2") functions are AVX2 and they run after a CPU check: the file gets
+  # no -mavx2, and no -march flag reaches the exported interface.
+  src/deform/state_cost_kernel_avx2.cc)
+add_library(pliant::core ALIAS pliant_core)
+set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
+target_compile_features(pliant_core PUBLIC cxx_std_17)
+target_include_directories(pliant_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pliant_core PUBLIC Eigen3::Eigen Threads::Threads)
+pliant_set_warnings(pliant_core)
+target_link_libraries(pliant INTERFACE pliant_core)
+list(APPEND PLIANT_EXPORTED_TARGETS pliant_core)
 
 if(PLIANT_WITH_OMPL)
   include(PliantFindOmpl)

@@ -149,7 +149,8 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
        }},
       {"OursSse2",
        [&f](const Eigen::Isometry3d& X) {
-         const deform::StateCost c = deform::internal::EvaluateStateKernel(f.model, X, /*allow_avx2=*/false);
+         const deform::StateCost c =
+             deform::internal::EvaluateStateKernel(f.model, X, deform::internal::StateKernelPath::kLanes4);
          return c.cost + c.num_infeasible_points + c.num_out_of_bounds_points;
        }},
       {"BareBranchless", [&f](const Eigen::Isometry3d& X) { return BareGatherBranchless(X, *f.body, *f.environment); }},

@@ -121,7 +121,8 @@ void BM_Paired(benchmark::State& state, const std::string& set) {
       {"FclMeshBvh", [&f](const Eigen::Isometry3d& X) { return Collide(f.body_mesh.get(), f.env_mesh.get(), X); }},
       {"OursSse2",  // the 4-lane kernel every x86-64 CPU runs (no AVX2)
        [&f](const Eigen::Isometry3d& X) {
-         const deform::StateCost c = deform::internal::EvaluateStateKernel(f.model, X, /*allow_avx2=*/false);
+         const deform::StateCost c =
+             deform::internal::EvaluateStateKernel(f.model, X, deform::internal::StateKernelPath::kLanes4);
          return c.cost + c.num_infeasible_points;
        }},
   };

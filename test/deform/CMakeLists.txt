@@ -8,3 +8,9 @@ pliant_add_test(deform_deformation_cost_model_test deformation_cost_model_test.c
 pliant_add_test(deform_deformation_cost_model_gradient_test deformation_cost_model_gradient_test.cc)
 pliant_add_test(deform_path_cost_test path_cost_test.cc)
 pliant_add_test(deform_calibration_test calibration_test.cc)
+pliant_add_test(deform_state_cost_kernel_test state_cost_kernel_test.cc)
+# The non-GNU configuration of the cost kernel header compiles (scalar loop only).
+add_library(deform_state_cost_kernel_fallback_check OBJECT state_cost_kernel_fallback_check.cc)
+target_link_libraries(deform_state_cost_kernel_fallback_check PRIVATE pliant::pliant)
+target_compile_definitions(deform_state_cost_kernel_fallback_check PRIVATE PLIANT_DEFORM_VECTOR_KERNEL=0)
+pliant_set_warnings(deform_state_cost_kernel_fallback_check)

@@ -17,6 +17,7 @@
 
 #include <pliant/deform/internal/body_sphere_tree.h>
 #include <pliant/deform/internal/clearance_field.h>
+#include <pliant/deform/internal/state_cost_kernel.h>
 #include <pliant/deform/out_of_bounds_policy.h>
 #include <pliant/deform/pair_cost.h>
 #include <pliant/deform/point_body.h>
@@ -72,12 +73,6 @@ using SpatialGradient = Eigen::Matrix<double, 6, 1>;
 /// SE(2) part (x, y, yaw about world z) of a spatial gradient.
 inline Eigen::Vector3d ToSE2Gradient(const SpatialGradient& g) { return Eigen::Vector3d(g[0], g[1], g[5]); }
 
-class DeformationCostModel;
-/// @cond internal
-namespace internal {
-StateCost EvaluateStateKernel(const DeformationCostModel& model, const Eigen::Isometry3d& X_WB, bool allow_avx2);
-}  // namespace internal
-/// @endcond
 
 /// Cost model over an immutable environment grid and body (the Pinocchio model/data split:
 /// queries allocate nothing shared, so every const method is safe from many threads).
@@ -96,7 +91,8 @@ class DeformationCostModel final {
   /// @throws std::invalid_argument if `body` is null.
   DeformationCostModel WithBody(std::shared_ptr<const PointBody> body) const;
 
-  /// State cost at body pose X_WB (the hot path: one transform and one gather per point).
+  /// State cost at body pose X_WB (the hot path: one transform and one gather per point; the
+  /// loops are compiled in the library, see internal/state_cost_kernel.h).
   StateCost EvaluateState(const Eigen::Isometry3d& X_WB) const;
   /// EvaluateState(X_WB).feasible.
   bool IsFeasible(const Eigen::Isometry3d& X_WB) const { return EvaluateState(X_WB).feasible; }
@@ -146,7 +142,8 @@ class DeformationCostModel final {
   std::shared_ptr<const internal::BodySphereTree> body_tree_;  // EvaluateState's broad phase
   std::shared_ptr<const std::vector<std::uint8_t>> clearance_;  // broad phase; shared by WithBody copies
 
-  friend StateCost internal::EvaluateStateKernel(const DeformationCostModel&, const Eigen::Isometry3d&, bool);
+  friend StateCost internal::EvaluateStateKernel(const DeformationCostModel&, const Eigen::Isometry3d&,
+                                                internal::StateKernelPath);
 };
 
 }  // namespace pliant::deform

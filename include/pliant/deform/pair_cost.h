@@ -14,6 +14,7 @@
 #include <limits>
 #include <optional>
 
+#include <pliant/core/internal/always_inline.h>
 #include <pliant/deform/deformation_voxel.h>
 
 namespace pliant::deform {
@@ -26,8 +27,7 @@ namespace internal {
 /// lane may hold inf/NaN), and *infeasible is −1 in the infeasible lanes, else 0. Vectors
 /// pass by reference and results by pointer, so no function passes an AVX vector by value.
 template <typename F, typename M>
-__attribute__((always_inline)) inline void PairCostKernel(const F& de, const F& se, const F& dr, const F& sr, F* cost,
-                                                          M* infeasible) {
+PLIANT_ALWAYS_INLINE void PairCostKernel(const F& de, const F& se, const F& dr, const F& sr, F* cost, M* infeasible) {
   const auto rigid = (de == 0.0f) & (dr == 0.0f);
   // Divide rather than multiply by 1/(de + dr): x / x is exactly 1, so a rigid side gives
   // exactly the other side's S, and a subnormal sum cannot overflow a reciprocal to inf.

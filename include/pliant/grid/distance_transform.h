@@ -23,9 +23,16 @@ namespace pliant::grid {
 /// @returns one value per cell; +infinity everywhere if there is no seed. Exact for integer
 ///          squared distances up to 2^24 (grids up to ~2400 cells along the longest diagonal).
 /// @throws std::invalid_argument if is_seed.size() differs from the cell count.
+/// Compiled (src/grid/distance_transform.cc).
 std::vector<float> SquaredDistanceToSeeds(const GridIndex& dims, const std::vector<std::uint8_t>& is_seed,
                                           int num_threads = 1);
 
-}  // namespace pliant::grid
+/// @cond internal
+namespace internal {
+/// The 1-D pass along `axis` for every line of the grid, in place (SquaredDistanceToSeeds runs
+/// it for axes 0, 1, 2; sdf_build_benchmark times it alone).
+void DistanceTransformAxis(const GridIndex& dims, int axis, int num_threads, std::vector<float>* values);
+}  // namespace internal
+/// @endcond
 
-#include <pliant/grid/distance_transform-inl.h>
+}  // namespace pliant::grid

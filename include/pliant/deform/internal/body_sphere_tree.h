@@ -3,17 +3,12 @@
 /// Broad phase of EvaluateState: a bounding-sphere hierarchy over the body's points, tested
 /// against the environment's distance field so that groups of points that cannot touch
 /// material are skipped without a gather. Exact: it never changes a result, only the order in
-/// which the remaining points are summed. Not API.
+/// which the remaining points are summed. Built in src/deform/body_sphere_tree.cc. Not API.
 /// @cond internal
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
-#include <numeric>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include <pliant/deform/point_body.h>
 
@@ -38,73 +33,9 @@ struct BodySphereTree {
   std::vector<SphereNode> nodes;     ///< Depth-first; nodes[0] is the root.
 };
 
-namespace sphere_tree_detail {
-
-inline void Build(const PointBody& body, std::vector<int>& order, int begin, int end, int leaf_size,
-                  std::vector<SphereNode>& nodes) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
-  for (int k = begin; k < end; ++k) {
-    const Eigen::Vector3d p = body.point(order[k]);
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const Eigen::Vector3d c = 0.5 * (lo + hi);
-  double r = 0.0;
-  for (int k = begin; k < end; ++k) r = std::max(r, (body.point(order[k]) - c).norm());
-  const int self = static_cast<int>(nodes.size());
-  SphereNode node{};
-  for (int a = 0; a < 3; ++a) node.center[a] = static_cast<float>(c[a]);
-  // Round the radius up past the float centre's error, so containment holds in floats too.
-  node.radius = static_cast<float>(r * (1.0 + 1e-5) + 1e-7 * (1.0 + c.norm()));
-  node.begin = begin;
-  node.end = end;
-  node.leaf = end - begin <= leaf_size;
-  node.descend_limit = -INFINITY;
-  nodes.push_back(node);
-  if (!node.leaf) {
-    int axis;
-    (hi - lo).maxCoeff(&axis);
-    const int mid = begin + (end - begin) / 2;
-    std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end, [&](int a, int b) {
-      const double pa = body.point(a)[axis], pb = body.point(b)[axis];
-      return pa < pb || (pa == pb && a < b);
-    });
-    Build(body, order, begin, mid, leaf_size, nodes);
-    Build(body, order, mid, end, leaf_size, nodes);
-    float limit = INFINITY;
-    for (std::size_t k = self + 1; k < nodes.size(); ++k) {
-      const SphereNode& d = nodes[k];
-      const float dist = std::sqrt(Eigen::Vector3f(d.center[0] - node.center[0], d.center[1] - node.center[1],
-                                                   d.center[2] - node.center[2])
-                                       .squaredNorm());
-      limit = std::min(limit, d.radius - dist);
-    }
-    nodes[self].descend_limit = limit;
-  }
-  nodes[self].next = static_cast<std::int32_t>(nodes.size());
-}
-
-}  // namespace sphere_tree_detail
-
 /// Splits at the median of the longest axis until a node holds at most `leaf_size` points
 /// (64 measured best on the cube benchmarks: smaller leaves skip more but test more).
-inline BodySphereTree BuildBodySphereTree(const PointBody& body, int leaf_size = 64) {
-  BodySphereTree tree;
-  const int n = body.size();
-  if (n == 0) return tree;
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  sphere_tree_detail::Build(body, order, 0, n, leaf_size, tree.nodes);
-  for (std::vector<float>* v : {&tree.x, &tree.y, &tree.z, &tree.d, &tree.s}) v->reserve(n);
-  for (int i : order) {
-    tree.x.push_back(body.x()[i]);
-    tree.y.push_back(body.y()[i]);
-    tree.z.push_back(body.z()[i]);
-    tree.d.push_back(body.deformability()[i]);
-    tree.s.push_back(body.sensitivity()[i]);
-  }
-  return tree;
-}
+BodySphereTree BuildBodySphereTree(const PointBody& body, int leaf_size = 64);
 
 }  // namespace pliant::deform::internal
 

@@ -5,12 +5,10 @@
 /// per cell instead of the SDF's float keeps a 400 k-cell scene in a core's L2 cache (measured on
 /// the Panda scene: 3.6× → 7.4× FCL's speed; a 16-bit (D, S) palette for the narrow phase's
 /// gathers was also tried and was slower, since its gathers then depend on a first one). Exact:
-/// values are rounded down. Not API.
+/// values are rounded down. Built in src/deform/clearance_field.cc. Not API.
 /// @cond internal
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -20,17 +18,7 @@ namespace pliant::deform::internal {
 
 /// Per cell: floor(2 · SDF / resolution) clamped to [0, 255], a lower bound, in half cells, of
 /// the distance from the cell centre to the nearest material cell centre (0 in material).
-inline std::vector<std::uint8_t> BuildClearanceField(const grid::SignedDistanceField& sdf) {
-  const grid::VoxelGrid<float>& distances = sdf.distances();
-  const std::size_t n = static_cast<std::size_t>(distances.geometry().num_cells());
-  const double half_cells = 2.0 / distances.geometry().resolution();
-  std::vector<std::uint8_t> clearance(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double h = std::floor(static_cast<double>(distances.data()[i]) * half_cells);
-    clearance[i] = static_cast<std::uint8_t>(h <= 0.0 ? 0.0 : std::min(h, 255.0));
-  }
-  return clearance;
-}
+std::vector<std::uint8_t> BuildClearanceField(const grid::SignedDistanceField& sdf);
 
 }  // namespace pliant::deform::internal
 

@@ -1,22 +1,44 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// The state-cost loop of DeformationCostModel::EvaluateState (Eq. 3.1 summed over the body),
-/// written once for any lane width: 4 lanes on every GCC/Clang target (SSE2, NEON) and 8 lanes
-/// with AVX2 hardware gathers, chosen at run time on x86-64. Not API.
+/// written once for any lane width: a scalar reference, 4 lanes on every GCC/Clang target (SSE2,
+/// NEON) and 8 lanes with AVX2 hardware gathers, chosen at run time on x86-64. The loops are
+/// instantiated in the compiled library (src/deform/state_cost_kernel.cc and, for AVX2 only,
+/// state_cost_kernel_avx2.cc), so no build flag changes an inline definition. Self-contained;
+/// not API.
 /// @cond internal
 #pragma once
 
 #include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(PLIANT_DISABLE_AVX2)
-#include <immintrin.h>
-#define PLIANT_DEFORM_AVX2_KERNEL 1
-#else
-#define PLIANT_DEFORM_AVX2_KERNEL 0
-#endif
+#include <Eigen/Geometry>
 
-namespace pliant::deform::internal {
+#include <pliant/core/internal/always_inline.h>
+#include <pliant/deform/deformation_voxel.h>
+#include <pliant/deform/internal/cell_transform.h>
+#include <pliant/deform/pair_cost.h>
+
+namespace pliant::deform {
+
+class DeformationCostModel;
+struct StateCost;
+
+namespace internal {
+
+/// Which narrow-phase loop evaluates a state. kBest is what EvaluateState runs (AVX2 where the
+/// library was built with it and the CPU has it, else 4 lanes, else scalar); the others force
+/// one path (tests compare them, benchmarks time them).
+enum class StateKernelPath {
+  kBest,    ///< Runtime choice.
+  kScalar,  ///< One point at a time, the reference.
+  kLanes4,  ///< 4 float lanes (GCC/Clang vector extensions: SSE2 on x86-64, NEON on AArch64).
+  kAvx2,    ///< 8 lanes with AVX2 gathers (x86-64 CPUs with AVX2).
+};
+
+/// True if `path` can run here (kAvx2: built with it and the CPU has AVX2; kLanes4: built with
+/// GCC/Clang; kBest and kScalar: always).
+bool StateKernelPathAvailable(StateKernelPath path);
 
 /// What one state-cost evaluation reads.
 struct StateKernelInput {
@@ -35,6 +57,15 @@ struct StateKernelSums {
   int outside = 0;
   int next = 0;
 };
+
+/// Runs `path` (SIMD blocks, then the scalar tail) over all points of `in`, adding to `sums`
+/// (which starts with next = 0). Stops early once the state is known to be infeasible.
+/// @throws std::invalid_argument if !StateKernelPathAvailable(path).
+void RunStateKernel(StateKernelPath path, const StateKernelInput& in, StateKernelSums* sums);
+
+/// EvaluateState's body (broad phase, then RunStateKernel on the remaining runs of points) with
+/// a forced path. @throws std::invalid_argument if !StateKernelPathAvailable(path).
+StateCost EvaluateStateKernel(const DeformationCostModel& model, const Eigen::Isometry3d& X_WB, StateKernelPath path);
 
 /// The scalar loop from `sums->next` to the end; stops at the first point that makes the
 /// state infeasible (the cost then no longer matters).
@@ -70,10 +101,9 @@ struct ScalarGather {
 /// PairCostKernel as the scalar loop. Branch-free per point; one early-exit test per block.
 /// Costs accumulate in L float lanes (a fixed order per lane width, so results are
 /// deterministic for a given machine); a serial double chain would dominate the loop.
-/// Always inlined, so that in StateKernelAvx2 it is compiled for AVX2.
+/// Always inlined, so that in the AVX2 kernel it is compiled for AVX2.
 template <typename F, typename I, typename Gather>
-__attribute__((always_inline)) inline void VectorStateKernel(const StateKernelInput& in, const Gather& gather,
-                                                             StateKernelSums* sums) {
+PLIANT_ALWAYS_INLINE void VectorStateKernel(const StateKernelInput& in, const Gather& gather, StateKernelSums* sums) {
   constexpr int kLanes = static_cast<int>(sizeof(F) / sizeof(float));
   I infeasible = {}, outside = {};
   F sum = {};
@@ -121,38 +151,7 @@ __attribute__((always_inline)) inline void VectorStateKernel(const StateKernelIn
 }
 #endif
 
-#if PLIANT_DEFORM_AVX2_KERNEL
-/// Eight floats / int32s (AVX2).
-typedef float Float8 __attribute__((vector_size(32)));
-typedef std::int32_t Int8 __attribute__((vector_size(32)));
-
-/// Two hardware gathers of D and S (a DeformationVoxel is three 4-byte words).
-struct Avx2Gather {
-  __attribute__((target("avx2"))) void operator()(const DeformationVoxel* env, const Int8& linear, Float8* d,
-                                                  Float8* s) const {
-    const __m256i words = _mm256_mullo_epi32(reinterpret_cast<const __m256i&>(linear), _mm256_set1_epi32(3));
-    const float* base = &env[0].deformability;
-    const __m256 dv = _mm256_i32gather_ps(base, words, 4);
-    const __m256 sv = _mm256_i32gather_ps(base + 1, words, 4);
-    std::memcpy(d, &dv, sizeof *d);
-    std::memcpy(s, &sv, sizeof *s);
-  }
-};
-
-/// The 8-lane loop compiled for AVX2 (no FMA: the cell arithmetic stays bit-identical to the
-/// scalar CellTransform::Cell, so every loop agrees on which cell a point is in).
-__attribute__((target("avx2"), noinline)) inline void StateKernelAvx2(const StateKernelInput& in,
-                                                                      StateKernelSums* sums) {
-  VectorStateKernel<Float8, Int8>(in, Avx2Gather{}, sums);
-}
-
-/// True if this CPU runs AVX2 (checked once).
-inline bool CpuHasAvx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-#endif
-
-}  // namespace pliant::deform::internal
+}  // namespace internal
+}  // namespace pliant::deform
 
 /// @endcond

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// Implementation of distance_transform.h. Do not include directly.
-#pragma once
+/// The EDT driver of distance_transform.h (Felzenszwalb & Huttenlocher 2012).
+
+#include <pliant/grid/distance_transform.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,12 @@
 
 namespace pliant::grid {
 namespace internal {
+namespace {
 
 /// One 1-D pass: d[q] = min_p (q − p)² + f[p] over a line of n samples (Felzenszwalb &
 /// Huttenlocher, Algorithm "DT(f)"). Infinite samples are not parabolas and are skipped, so a
 /// line without finite input stays infinite. Scratch v (n ints) and z (n+1 doubles) is caller's.
-inline void DistanceTransform1d(const float* f, int n, float* d, int* v, double* z) {
+void DistanceTransform1d(const float* f, int n, float* d, int* v, double* z) {
   constexpr float kInf = std::numeric_limits<float>::infinity();
   int k = -1;
   for (int q = 0; q < n; ++q) {
@@ -50,8 +52,10 @@ inline void DistanceTransform1d(const float* f, int n, float* d, int* v, double*
   }
 }
 
+}  // namespace
+
 /// Runs the 1-D pass along `axis` for every line of the grid, in place.
-inline void DistanceTransformAxis(const GridIndex& dims, int axis, int num_threads, std::vector<float>* values) {
+void DistanceTransformAxis(const GridIndex& dims, int axis, int num_threads, std::vector<float>* values) {
   const std::int64_t nx = dims.x(), ny = dims.y();
   const int n = dims[axis];
   if (n == 1) return;  // a 1-cell axis leaves the squared distances unchanged
@@ -101,8 +105,8 @@ inline void DistanceTransformAxis(const GridIndex& dims, int axis, int num_threa
 
 }  // namespace internal
 
-inline std::vector<float> SquaredDistanceToSeeds(const GridIndex& dims, const std::vector<std::uint8_t>& is_seed,
-                                                 int num_threads) {
+std::vector<float> SquaredDistanceToSeeds(const GridIndex& dims, const std::vector<std::uint8_t>& is_seed,
+                                          int num_threads) {
   const GridGeometry checked(Eigen::Isometry3d::Identity(), 1.0, dims);  // validates dims and size
   PLIANT_THROW_UNLESS(static_cast<std::int64_t>(is_seed.size()) == checked.num_cells(),
                       "SquaredDistanceToSeeds: mask has " << is_seed.size() << " entries for "
