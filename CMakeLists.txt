@@ -57,7 +57,8 @@ endif()
 # pliant::core — the compiled, non-template part of the layers core .. planning (docs/architecture.md
 # "Compiled core"): the EDT driver; DeformationCostModel's construction, contacts, broad phase and
 # state-cost loops (the hot per-point kernels are always-inline templates instantiated here);
-# path costs; calibration. Templates stay in the headers. pliant::pliant links it, so users still
+# path costs; calibration; kinematic-tree building; mesh voxelization; the lattice A* search.
+# Templates stay in the headers. pliant::pliant links it, so users still
 # link only pliant::pliant. Defined after the sanitizer flags, which it must get too.
 add_library(pliant_core
   src/grid/distance_transform.cc
@@ -74,7 +75,10 @@ add_library(pliant_core
   src/deform/state_cost_kernel.cc
   # Only its target("avx2") functions are AVX2 and they run after a CPU check: the file gets
   # no -mavx2, and no -march flag reaches the exported interface.
-  src/deform/state_cost_kernel_avx2.cc)
+  src/deform/state_cost_kernel_avx2.cc
+  src/model/kinematic_tree.cc
+  src/model/voxelize.cc
+  src/planning/deformation_astar.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
 target_compile_features(pliant_core PUBLIC cxx_std_17)

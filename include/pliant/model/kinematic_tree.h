@@ -217,4 +217,3 @@ class KinematicTreeBuilder final {
 
 }  // namespace pliant::model
 
-#include <pliant/model/kinematic_tree-inl.h>

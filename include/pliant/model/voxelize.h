@@ -124,4 +124,3 @@ deform::PointBody SampleMeshBody(const TriangleMesh& mesh_B, double resolution,
 
 }  // namespace pliant::model
 
-#include <pliant/model/voxelize-inl.h>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// Definitions of voxelize.h (included at its bottom; never include directly).
-#pragma once
+/// Mesh voxelization (voxelize.h): surface slabs, outside flood fill, rasterizing and sampling.
+
+#include <pliant/model/voxelize.h>
 
 #include <array>
 #include <limits>
@@ -12,23 +13,23 @@ namespace pliant::model {
 namespace voxelize_internal {
 
 /// False if `axis` separates the triangle (v0, v1, v2; box at the origin) from the box.
-inline bool OverlapOnAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
-                          const Eigen::Vector3d& v2, const Eigen::Vector3d& half) {
+bool OverlapOnAxis(const Eigen::Vector3d& axis, const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
+                   const Eigen::Vector3d& v2, const Eigen::Vector3d& half) {
   const double p0 = axis.dot(v0), p1 = axis.dot(v1), p2 = axis.dot(v2);
   const double r = half.dot(axis.cwiseAbs());
   return !(std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r);
 }
 
 /// Converts a cell coordinate to an index clamped to [lo, hi] without overflowing the int cast.
-inline int ClampToIndex(double value, int lo, int hi) {
+int ClampToIndex(double value, int lo, int hi) {
   return static_cast<int>(std::clamp(value, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
 /// Marks the surface cells of triangles whose cell range meets the z-slab [k_begin, k_end).
 /// `u` holds the vertices in cell units of G (p_G / resolution); cell (i,j,k) is the closed box
 /// [i,i+1]x[j,j+1]x[k,k+1].
-inline void MarkSurfaceSlab(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& u,
-                            const grid::GridIndex& dims, int k_begin, int k_end, MeshCell* cells) {
+void MarkSurfaceSlab(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& u,
+                     const grid::GridIndex& dims, int k_begin, int k_end, MeshCell* cells) {
   const Eigen::Vector3d half(0.5, 0.5, 0.5);
   const std::int64_t nx = dims.x(), nxy = nx * dims.y();
   std::array<Eigen::Vector3d, 9> edge_axes;
@@ -77,7 +78,7 @@ inline void MarkSurfaceSlab(const TriangleMesh& mesh, const std::vector<Eigen::V
 /// Flood-fills kOutside (6-connected) from the border through non-surface cells; the rest
 /// stays kInterior. On entry every non-surface cell holds kInterior. Scanline fill: each seed
 /// grows into its whole x-run, then seeds the runs it touches in the four neighbouring rows.
-inline void FloodOutside(const grid::GridIndex& dims, MeshCell* cells) {
+void FloodOutside(const grid::GridIndex& dims, MeshCell* cells) {
   const int nx = dims.x(), ny = dims.y(), nz = dims.z();
   auto row = [&](int j, int k) { return cells + static_cast<std::int64_t>(nx) * (j + static_cast<std::int64_t>(ny) * k); };
   std::vector<std::array<int, 3>> stack;  // (i, j, k) seeds
@@ -118,8 +119,8 @@ inline void FloodOutside(const grid::GridIndex& dims, MeshCell* cells) {
 }  // namespace voxelize_internal
 /// @endcond
 
-inline bool TriangleOverlapsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
+bool TriangleOverlapsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                         const Eigen::Vector3d& center, const Eigen::Vector3d& half) {
   using voxelize_internal::OverlapOnAxis;
   const Eigen::Vector3d v0 = a - center, v1 = b - center, v2 = c - center;
   const std::array<Eigen::Vector3d, 3> edges{v1 - v0, v2 - v1, v0 - v2};
@@ -132,8 +133,8 @@ inline bool TriangleOverlapsBox(const Eigen::Vector3d& a, const Eigen::Vector3d&
   return true;
 }
 
-inline grid::GridGeometry BoundingGridGeometry(const Eigen::AlignedBox3d& bounds_W, double resolution,
-                                               int margin_cells) {
+grid::GridGeometry BoundingGridGeometry(const Eigen::AlignedBox3d& bounds_W, double resolution,
+                                        int margin_cells) {
   PLIANT_THROW_UNLESS(std::isfinite(resolution) && resolution > 0.0,
                       "BoundingGridGeometry: resolution must be finite and > 0, got " << resolution);
   PLIANT_THROW_UNLESS(margin_cells >= 0, "BoundingGridGeometry: margin_cells must be >= 0, got " << margin_cells);
@@ -156,8 +157,8 @@ inline grid::GridGeometry BoundingGridGeometry(const Eigen::AlignedBox3d& bounds
   return grid::GridGeometry(X_WG, resolution, dims);
 }
 
-inline grid::VoxelGrid<MeshCell> VoxelizeMesh(const TriangleMesh& mesh_W, const grid::GridGeometry& geometry,
-                                              const VoxelizeParams& params) {
+grid::VoxelGrid<MeshCell> VoxelizeMesh(const TriangleMesh& mesh_W, const grid::GridGeometry& geometry,
+                                       const VoxelizeParams& params) {
   PLIANT_THROW_UNLESS(params.num_threads >= 0, "VoxelizeMesh: num_threads must be >= 0, got " << params.num_threads);
   ValidateTriangleMesh(mesh_W, "VoxelizeMesh: mesh");
   grid::VoxelGrid<MeshCell> grid(geometry, params.fill_interior ? MeshCell::kInterior : MeshCell::kOutside,
@@ -177,7 +178,7 @@ inline grid::VoxelGrid<MeshCell> VoxelizeMesh(const TriangleMesh& mesh_W, const 
   return grid;
 }
 
-inline MeshCellCounts CountMeshCells(const grid::VoxelGrid<MeshCell>& cells) {
+MeshCellCounts CountMeshCells(const grid::VoxelGrid<MeshCell>& cells) {
   MeshCellCounts counts;
   for (const MeshCell c : cells.values()) {
     if (c == MeshCell::kSurface) ++counts.surface;
@@ -187,8 +188,8 @@ inline MeshCellCounts CountMeshCells(const grid::VoxelGrid<MeshCell>& cells) {
   return counts;
 }
 
-inline std::int64_t RasterizeMesh(const TriangleMesh& mesh_W, const deform::DeformationVoxel& material,
-                                  const MeshRasterizeParams& params, grid::VoxelGrid<deform::DeformationVoxel>* grid) {
+std::int64_t RasterizeMesh(const TriangleMesh& mesh_W, const deform::DeformationVoxel& material,
+                           const MeshRasterizeParams& params, grid::VoxelGrid<deform::DeformationVoxel>* grid) {
   PLIANT_THROW_UNLESS(grid != nullptr, "RasterizeMesh: grid must not be null");
   PLIANT_THROW_UNLESS(std::isfinite(params.padding) && params.padding >= 0.0,
                       "RasterizeMesh: padding must be finite and >= 0, got " << params.padding);
@@ -215,8 +216,8 @@ inline std::int64_t RasterizeMesh(const TriangleMesh& mesh_W, const deform::Defo
   return written;
 }
 
-inline deform::PointBody SampleMeshBody(const TriangleMesh& mesh_B, double resolution,
-                                        const deform::DeformationVoxel& material, const MeshBodySamplingParams& params) {
+deform::PointBody SampleMeshBody(const TriangleMesh& mesh_B, double resolution,
+                                 const deform::DeformationVoxel& material, const MeshBodySamplingParams& params) {
   PLIANT_THROW_UNLESS(std::isfinite(resolution) && resolution > 0.0,
                       "SampleMeshBody: resolution must be finite and > 0, got " << resolution);
   deform::ValidateDeformationVoxel(material, "SampleMeshBody: material");

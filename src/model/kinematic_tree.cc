@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// Implementation of kinematic_tree.h (KinematicTreeBuilder's validation). Do not include directly.
-#pragma once
+/// KinematicTreeBuilder's validation and KinematicTree's non-template members (kinematic_tree.h).
+
+#include <pliant/model/kinematic_tree.h>
 
 #include <cmath>
 #include <sstream>
@@ -13,7 +14,7 @@ namespace pliant::model {
 namespace internal {
 
 /// Throws unless X is finite with an orthonormal, right-handed rotation (tolerance 1e-6).
-inline void CheckRigidTransform(const Eigen::Isometry3d& X, const std::string& who) {
+void CheckRigidTransform(const Eigen::Isometry3d& X, const std::string& who) {
   PLIANT_THROW_UNLESS(X.matrix().allFinite(), who << " has non-finite entries:\n" << X.matrix());
   const Eigen::Matrix3d R = X.linear();
   const double orthogonality = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
@@ -23,7 +24,7 @@ inline void CheckRigidTransform(const Eigen::Isometry3d& X, const std::string& w
 }
 
 /// Throws unless `g` is a valid collision geometry; `who` names its link.
-inline void CheckCollisionGeometry(const CollisionGeometry& g, const std::string& who_link) {
+void CheckCollisionGeometry(const CollisionGeometry& g, const std::string& who_link) {
   const std::string who =
       who_link + ": " + ToString(g.type) + " collision" + (g.name.empty() ? "" : " '" + g.name + "'");
   CheckRigidTransform(g.X_LG, who + " origin");
@@ -49,7 +50,7 @@ inline void CheckCollisionGeometry(const CollisionGeometry& g, const std::string
 }
 
 /// Throws unless the joint's own numbers are valid; returns the normalised axis.
-inline Eigen::Vector3d CheckJointNumbers(const JointDescription& j) {
+Eigen::Vector3d CheckJointNumbers(const JointDescription& j) {
   const std::string who = "KinematicTree: joint '" + j.name + "'";
   CheckRigidTransform(j.X_PJ, who + ": origin");
   PLIANT_THROW_UNLESS(j.axis.allFinite(), who << ": axis has non-finite entries (" << j.axis.transpose() << ")");
@@ -77,19 +78,19 @@ inline Eigen::Vector3d CheckJointNumbers(const JointDescription& j) {
 
 }  // namespace internal
 
-inline int KinematicTree::LinkIndex(const std::string& name) const {
+int KinematicTree::LinkIndex(const std::string& name) const {
   const int i = FindLink(name);
   PLIANT_THROW_UNLESS(i >= 0, "KinematicTree '" << name_ << "': no link named '" << name << "'");
   return i;
 }
 
-inline void KinematicTreeBuilder::AddLink(std::string name, std::vector<CollisionGeometry> collisions) {
+void KinematicTreeBuilder::AddLink(std::string name, std::vector<CollisionGeometry> collisions) {
   links_.push_back(LinkInput{std::move(name), std::move(collisions)});
 }
 
-inline void KinematicTreeBuilder::AddJoint(JointDescription joint) { joints_.push_back(std::move(joint)); }
+void KinematicTreeBuilder::AddJoint(JointDescription joint) { joints_.push_back(std::move(joint)); }
 
-inline KinematicTree KinematicTreeBuilder::Build() const {
+KinematicTree KinematicTreeBuilder::Build() const {
   const int num_links = static_cast<int>(links_.size());
   const int num_joints = static_cast<int>(joints_.size());
   PLIANT_THROW_UNLESS(num_links > 0, "KinematicTree '" << name_ << "': no links");
