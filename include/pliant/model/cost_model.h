@@ -190,5 +190,3 @@ class CostModel {
 };
 
 }  // namespace pliant::model
-
-#include <pliant/model/cost_model-inl.h>

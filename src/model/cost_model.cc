@@ -1,30 +1,29 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// Inline definitions of cost_model.h (the body-generic defaults of the seam).
-#pragma once
+/// The body-generic defaults of the cost-model seam (cost_model.h).
+#include <pliant/model/cost_model.h>
 
 #include <algorithm>
+#include <limits>
+#include <stdexcept>
 #include <utility>
-
-#include <pliant/model/cost_model.h>
 
 namespace pliant::model {
 
-inline const deform::DeformationCostModel& CostModel::environment_model() const {
+const deform::DeformationCostModel& CostModel::environment_model() const {
   for (int i = 0; i < num_bodies(); ++i)
     if (const deform::DeformationCostModel* m = DoBodyModel(i)) return *m;
-  PLIANT_THROW_UNLESS(false, "CostModel: no body has points");  // constructors rule this out
-  throw;  // unreachable
+  throw std::logic_error("CostModel: no body has points");  // constructors rule this out
 }
 
-inline std::vector<LinkContact> CostModel::ComputeContacts(const ConfigurationRef& q) const {
+std::vector<LinkContact> CostModel::ComputeContacts(const ConfigurationRef& q) const {
   CheckConfiguration(q, "ComputeContacts");
   std::vector<Eigen::Isometry3d> poses;
   DoBodyPoses(q, &poses);
   return ContactsAt(poses);
 }
 
-inline std::vector<LinkContact> CostModel::ContactsAt(const std::vector<Eigen::Isometry3d>& poses) const {
+std::vector<LinkContact> CostModel::ContactsAt(const std::vector<Eigen::Isometry3d>& poses) const {
   std::vector<LinkContact> contacts;
   for (int i = 0, n = static_cast<int>(poses.size()); i < n; ++i)
     if (const deform::DeformationCostModel* m = DoBodyModel(i))
@@ -33,13 +32,13 @@ inline std::vector<LinkContact> CostModel::ContactsAt(const std::vector<Eigen::I
   return contacts;
 }
 
-inline deform::StateCost CostModel::DoEvaluateState(const ConfigurationRef& q) const {
+deform::StateCost CostModel::DoEvaluateState(const ConfigurationRef& q) const {
   std::vector<Eigen::Isometry3d> poses;
   DoBodyPoses(q, &poses);
   return SumBodyCosts(poses, [&](int i, const Eigen::Isometry3d& X) { return DoBodyModel(i)->EvaluateState(X); });
 }
 
-inline double CostModel::DoClearance(const ConfigurationRef& q) const {
+double CostModel::DoClearance(const ConfigurationRef& q) const {
   std::vector<Eigen::Isometry3d> poses;
   DoBodyPoses(q, &poses);
   double clearance = std::numeric_limits<double>::infinity();
@@ -49,7 +48,7 @@ inline double CostModel::DoClearance(const ConfigurationRef& q) const {
   return clearance;
 }
 
-inline deform::PathCost CostModel::DoEvaluatePathCost(const std::vector<Eigen::VectorXd>& path,
+deform::PathCost CostModel::DoEvaluatePathCost(const std::vector<Eigen::VectorXd>& path,
                                                       deform::PathCostVariant variant, bool charge_first_state) const {
   if (variant == deform::PathCostVariant::kPerState) {  // whole states: DoEvaluateState may cache
     deform::PathCost result;
