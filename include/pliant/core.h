@@ -4,5 +4,6 @@
 #pragma once
 
 #include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 #include <pliant/core/parallel_for.h>
 #include <pliant/core/random.h>

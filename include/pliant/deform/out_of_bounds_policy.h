@@ -3,8 +3,9 @@
 /// What a body point outside the environment grid means.
 #pragma once
 
-#include <stdexcept>
 #include <string>
+
+#include <pliant/core/error.h>
 
 namespace pliant::deform {
 
@@ -28,12 +29,12 @@ inline const char* ToString(OutOfBoundsPolicy p) {
   return "?";
 }
 
-/// Parses "free", "rigid" or "infeasible". @throws std::invalid_argument otherwise.
+/// Parses "free", "rigid" or "infeasible". @throws ArgumentError (a std::invalid_argument) otherwise.
 inline OutOfBoundsPolicy ParseOutOfBoundsPolicy(const std::string& s) {
   if (s == "free") return OutOfBoundsPolicy::kFree;
   if (s == "rigid") return OutOfBoundsPolicy::kRigid;
   if (s == "infeasible") return OutOfBoundsPolicy::kInfeasible;
-  throw std::invalid_argument("out-of-bounds policy must be free, rigid or infeasible, got '" + s + "'");
+  throw ArgumentError("out-of-bounds policy must be free, rigid or infeasible, got '" + s + "'");
 }
 
 }  // namespace pliant::deform

@@ -1,26 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// The error thrown for a file that cannot be read or written, or whose content is invalid.
+/// `io::FileError`: the file error of the family in core/error.h, under its io name.
 #pragma once
 
-#include <stdexcept>
-#include <string>
-#include <utility>
+#include <pliant/core/error.h>
 
 namespace pliant::io {
 
-/// A file could not be opened, read or written, or its content is malformed (bad magic,
-/// truncated, corrupt, out-of-range values). what() is "<path>: <problem>".
-class FileError final : public std::runtime_error {
- public:
-  /// @param path the file as the caller named it; @param problem what is wrong with it.
-  FileError(std::string path, const std::string& problem)
-      : std::runtime_error(path + ": " + problem), path_(std::move(path)) {}
-  /// The file the error is about.
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
+/// A file could not be found, opened, read or written, or its binary content is malformed.
+/// what() is "<path>: <problem>"; a std::runtime_error and a pliant::Error (core/error.h).
+using FileError = ::pliant::FileError;
 
 }  // namespace pliant::io

@@ -5,35 +5,20 @@
 #pragma once
 
 #include <cstddef>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
+
 namespace pliant::io {
 
-/// A configuration error. The message starts with "file:line:" (or "file:" when no line
-/// applies) and names the section, key and value involved.
-class ConfigError final : public std::invalid_argument {
- public:
-  /// @param file file name as given to the reader; @param line 1-based line, 0 if none.
-  ConfigError(const std::string& message, std::string file, int line)
-      : std::invalid_argument(message), file_(std::move(file)), line_(line) {}
-  /// File the error is about.
-  const std::string& file() const { return file_; }
-  /// 1-based line of the offending entry, or 0.
-  int line() const { return line_; }
+/// The configuration error of the family in core/error.h (file, line, section, key, value).
+using ConfigError = ::pliant::ConfigError;
 
- private:
-  std::string file_;
-  int line_;
-};
-
-/// Whether a number may be infinite (`inf`, `+inf`, `-inf`). NaN is always rejected.
-enum class InfPolicy {
-  kReject,  ///< Only finite values.
-  kAllow,   ///< Infinities are accepted (e.g. a sensitivity meaning "never deform").
-};
+/// Whether a number may be infinite; NaN is always rejected (core/number_parser.h).
+using InfPolicy = core::InfPolicy;
 
 /// One `key = value` line. Converters check the whole value and throw ConfigError with
 /// file, line, section, key and value. Reading an entry through IniSection::Find or Get
@@ -144,8 +129,8 @@ class IniFile final {
   /// Largest file accepted, bytes (configuration files are small; anything larger is a mistake).
   static constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;
 
-  /// Reads and parses a file. @throws ConfigError for a missing, unreadable, empty (no
-  /// sections) or malformed file.
+  /// Reads and parses a file. @throws FileError for a missing, unreadable or oversized file;
+  /// ConfigError for an empty (no sections) or malformed one.
   static IniFile Load(const std::string& path, const IniParseOptions& options = {});
   /// Parses text; `name` stands in for the file name in messages.
   static IniFile Parse(const std::string& text, const std::string& name, const IniParseOptions& options = {});
