@@ -233,7 +233,9 @@ BenchmarkConfig ReadBenchmarkConfig(const IniFile& ini, const std::vector<std::s
     const IniEntry* key = ini.GetSection("benchmark").Find(kScenarioKey);
     if (ini.FindSection("problem") != nullptr)
       key->Fail("the config has its own [problem]; give the scenario inline or by reference, not both");
-    if (!fs::is_regular_file(scenario_file)) key->Fail("no such scenario file: " + scenario_file);
+    if (!fs::is_regular_file(scenario_file))
+      throw FileError(scenario_file, "no such scenario file (named at " + key->Where() + ": [benchmark] " + key->key +
+                                         " = '" + key->value + "')");
     config.scenario = LoadScenario(scenario_file, scenario_overrides);
   } else {
     if (!scenario_overrides.empty())

@@ -3,12 +3,15 @@
 /// Implementation of calibration_samples.h.
 #include <pliant/io/calibration_samples.h>
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
+
+#include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 
 namespace pliant::io {
 namespace {
@@ -18,10 +21,12 @@ struct Field {
   int column = 1;  // 1-based character column of the field's first character
 };
 
-[[noreturn]] void Fail(const std::string& name, int line, int column, const std::string& problem) {
+// Throws ConfigError "name:line:column: problem"; `key` is the CSV column, `value` its field.
+[[noreturn]] void Fail(const std::string& name, int line, int column, const std::string& problem,
+                       const std::string& key = "", const std::string& value = "") {
   std::ostringstream out;
   out << name << ':' << line << ':' << column << ": " << problem;
-  throw ConfigError(out.str(), name, line);
+  throw ConfigError(out.str(), ConfigLocation{name, line, "", key, value});
 }
 
 std::vector<Field> Split(const std::string& line) {
@@ -83,15 +88,14 @@ std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string
     const auto field = [&](const char* column) -> const Field& { return fields[column_of.at(column)]; };
     const auto bad = [&](const char* column, const std::string& problem) {
       const Field& f = field(column);
-      Fail(name, line_number, f.column, std::string("column '") + column + "' value '" + f.text + "': " + problem);
+      Fail(name, line_number, f.column, std::string("column '") + column + "' value '" + f.text + "': " + problem, column,
+           f.text);
     };
     const auto number = [&](const char* column) {
-      const std::string& t = field(column).text;
-      char* end = nullptr;
-      errno = 0;
-      const double v = std::strtod(t.c_str(), &end);
-      if (t.empty() || end != t.c_str() + t.size()) bad(column, "not a number");
-      if (!std::isfinite(v) || errno == ERANGE) bad(column, "must be finite");
+      double v = 0.0;
+      const core::NumberStatus status = core::ParseDouble(field(column).text, &v);
+      if (status == core::NumberStatus::kSyntax) bad(column, "not a number");
+      if (status != core::NumberStatus::kOk) bad(column, "must be finite");
       return v;
     };
     deform::CalibrationSample s;
@@ -100,11 +104,8 @@ std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string
     s.run = field("run").text;
     if (s.run.empty()) bad("run", "empty run id");
     if (column_of.count("state") > 0) {
-      const std::string& t = field("state").text;
-      char* end = nullptr;
-      errno = 0;
-      const long long v = std::strtoll(t.c_str(), &end, 10);
-      if (t.empty() || end != t.c_str() + t.size() || errno == ERANGE || v < 0)
+      std::int64_t v = 0;
+      if (core::ParseInteger(field("state").text, &v) != core::NumberStatus::kOk || v < 0)
         bad("state", "expected an integer >= 0");
       s.state = v;
     }
@@ -119,11 +120,16 @@ std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string
 }
 
 std::vector<deform::CalibrationSample> ReadCalibrationSamples(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) throw FileError(path, "cannot open the calibration samples file: no such file");
+  if (std::filesystem::is_directory(status))
+    throw FileError(path, "cannot read the calibration samples file: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the calibration samples file", path, 0);
+  if (!in) throw FileError(path, "cannot open the calibration samples file for reading");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": error while reading the calibration samples file", path, 0);
+  if (in.bad()) throw FileError(path, "error while reading the calibration samples file");
   return ParseCalibrationSamples(text.str(), path);
 }
 

@@ -4,13 +4,12 @@
 #include <pliant/io/ini_file.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <system_error>
+
+#include <pliant/core/number_parser.h>
 
 namespace pliant::io {
 namespace {
@@ -30,12 +29,13 @@ bool IsNameChar(char c) {
 
 bool IsValidName(const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), IsNameChar); }
 
-[[noreturn]] void Throw(const std::string& file, int line, const std::string& problem) {
+// Throws ConfigError "file:line: problem" ("file: problem" for line 0) about `section`, if any.
+[[noreturn]] void Throw(const std::string& file, int line, const std::string& problem, const std::string& section = "") {
   std::ostringstream out;
   out << file;
   if (line > 0) out << ':' << line;
   out << ": " << problem;
-  throw ConfigError(out.str(), file, line);
+  throw ConfigError(out.str(), ConfigLocation{file, line, section, "", ""});
 }
 
 // Splits a list value at spaces, tabs and commas.
@@ -56,31 +56,13 @@ std::vector<std::string> SplitList(const std::string& value) {
 
 // Parses a whole token as a double; returns an empty string on success, else the problem.
 std::string ParseDoubleToken(const std::string& token, InfPolicy inf, double* out) {
-  const char* first = token.data();
-  const char* last = token.data() + token.size();
-  if (first != last && *first == '+') ++first;  // from_chars does not take a leading '+'
-  if (first == last) return "expected a number";
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec == std::errc::result_out_of_range) return "number out of range";
-  if (ec != std::errc() || ptr != last) return "expected a number";
-  if (std::isnan(v)) return "NaN is not allowed";
-  if (std::isinf(v) && inf == InfPolicy::kReject) return "must be finite";
-  *out = v;
-  return "";
+  const core::NumberStatus status = core::ParseDouble(token, out, inf);
+  return status == core::NumberStatus::kOk ? std::string() : core::Describe(status);
 }
 
 std::string ParseIntToken(const std::string& token, int* out) {
-  const char* first = token.data();
-  const char* last = token.data() + token.size();
-  if (first != last && *first == '+') ++first;
-  if (first == last) return "expected an integer";
-  int v = 0;
-  const auto [ptr, ec] = std::from_chars(first, last, v);
-  if (ec == std::errc::result_out_of_range) return "integer out of range";
-  if (ec != std::errc() || ptr != last) return "expected an integer";
-  *out = v;
-  return "";
+  const core::NumberStatus status = core::ParseInteger(token, out);
+  return status == core::NumberStatus::kOk ? std::string() : core::Describe(status, /*integer=*/true);
 }
 
 }  // namespace
@@ -100,7 +82,7 @@ std::string IniEntry::Where() const {
 
 void IniEntry::Fail(const std::string& problem) const {
   const std::string message = Where() + ": [" + section + "] " + key + " = '" + value + "': " + problem;
-  throw ConfigError(message, file, line);
+  throw ConfigError(message, ConfigLocation{file, line, section, key, value});
 }
 
 std::string IniEntry::AsString() const {
@@ -182,13 +164,13 @@ const IniEntry& IniSection::Get(const std::string& key) const {
 
 std::string IniSection::Where() const { return file_ + ":" + std::to_string(line_) + ": [" + name_ + "]"; }
 
-void IniSection::Fail(const std::string& problem) const { Throw(file_, line_, "[" + name_ + "] " + problem); }
+void IniSection::Fail(const std::string& problem) const { Throw(file_, line_, "[" + name_ + "] " + problem, name_); }
 
 void IniSection::CheckAllConsumed() const {
   for (const IniEntry& e : entries_) {
     if (e.consumed) continue;
     const std::string message = e.Where() + ": unknown key '" + e.key + "' in [" + name_ + "]";
-    throw ConfigError(message, file_, e.line);
+    throw ConfigError(message, ConfigLocation{file_, e.line, name_, e.key, e.value});
   }
 }
 
@@ -230,18 +212,18 @@ void IniSection::Override(const std::string& key, const std::string& value, cons
 IniFile IniFile::Load(const std::string& path, const IniParseOptions& options) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) Throw(path, 0, "cannot open file: no such file");
-  if (std::filesystem::is_directory(status)) Throw(path, 0, "cannot read file: it is a directory");
+  if (ec || !std::filesystem::exists(status)) throw FileError(path, "cannot open file: no such file");
+  if (std::filesystem::is_directory(status)) throw FileError(path, "cannot read file: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) Throw(path, 0, "cannot open file for reading");
+  if (!in) throw FileError(path, "cannot open file for reading");
   std::string text;
   char buffer[4096];
   while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes)
-      Throw(path, 0, "file is larger than " + std::to_string(kMaxFileBytes) + " bytes; not a configuration file?");
+      throw FileError(path, "file is larger than " + std::to_string(kMaxFileBytes) + " bytes; not a configuration file?");
   }
-  if (in.bad()) Throw(path, 0, "read error");
+  if (in.bad()) throw FileError(path, "read error");
   return Parse(text, path, options);
 }
 

@@ -135,8 +135,8 @@ ScenarioMeshData LoadScenarioMeshes(const Scenario& scenario) {
                             scenario.source, m.nodes[n].line);
         }
     }
-  } catch (const FileError& e) {
-    throw ConfigError(scenario.source + ": cannot load mesh: " + e.what(), scenario.source, 0);
+  } catch (const FileError& e) {  // still the mesh file's error; say which scenario named it
+    throw FileError(e.path(), e.problem() + " (a mesh of scenario " + scenario.source + ")");
   }
   return data;
 }

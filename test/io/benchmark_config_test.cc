@@ -50,7 +50,7 @@ BenchmarkConfig Parse(const std::string& text, const std::vector<std::string>& o
   return ParseBenchmarkConfig(text, "bench.cfg", overrides, kKnown);
 }
 
-GTEST_TEST(BenchmarkConfig, ReadsOmplAppKeysAndDefaults) {
+TEST(BenchmarkConfig, ReadsOmplAppKeysAndDefaults) {
   const BenchmarkConfig c = Parse(Config());
   EXPECT_EQ(c.source, "bench.cfg");
   EXPECT_EQ(c.benchmark.time_limit, 2.5);
@@ -70,7 +70,7 @@ GTEST_TEST(BenchmarkConfig, ReadsOmplAppKeysAndDefaults) {
   EXPECT_EQ(c.planners[0].line, 29);
 }
 
-GTEST_TEST(BenchmarkConfig, ReadsPliantKeys) {
+TEST(BenchmarkConfig, ReadsPliantKeys) {
   const BenchmarkConfig c = Parse(Config("",
                                          "pliant.objective = weighted\npliant.p = 0.25\npliant.variant = per_state\n"
                                          "pliant.seed = 42\npliant.grace = 3\nsave_paths = best\nsimplify = 0\n"
@@ -84,7 +84,7 @@ GTEST_TEST(BenchmarkConfig, ReadsPliantKeys) {
   EXPECT_EQ(c.benchmark.output, "logs");
 }
 
-GTEST_TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
+TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
   const BenchmarkConfig c =
       Parse(Config("trrt.range = 0.1\n"                               // 30: the last trrt (line 29)
                    "rrtstar.range = 0.2\n"                            // 31: creates an rrtstar
@@ -118,7 +118,7 @@ GTEST_TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
   EXPECT_TRUE(a.context.empty());
 }
 
-GTEST_TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
+TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
   const BenchmarkConfig c = Parse(Config("trrt.pliant.p = 0\n"            // 30: the trrt of line 29
                                          "rrtstar =\n"                    // 31
                                          "rrtstar.name = RRTstar_p0.1\n"  // 32
@@ -134,7 +134,7 @@ GTEST_TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
   EXPECT_EQ(c.benchmark.p, 0.5);
 }
 
-GTEST_TEST(BenchmarkConfig, ProblemKeyBeforeAnyPlannerGoesToTheNextOne) {
+TEST(BenchmarkConfig, ProblemKeyBeforeAnyPlannerGoesToTheNextOne) {
   std::string text = Config();
   text.replace(text.find("trrt =\n"), 7, "problem.objective.threshold = 3\ntrrt =\n");
   const BenchmarkConfig c = Parse(text);
@@ -143,7 +143,7 @@ GTEST_TEST(BenchmarkConfig, ProblemKeyBeforeAnyPlannerGoesToTheNextOne) {
   EXPECT_EQ(c.planners[0].context[0].key, "objective.threshold");
 }
 
-GTEST_TEST(BenchmarkConfig, ScenarioByReferenceIsResolvedAgainstTheConfigFolder) {
+TEST(BenchmarkConfig, ScenarioByReferenceIsResolvedAgainstTheConfigFolder) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pliant_benchmark_config_test";
   std::filesystem::create_directories(dir / "bench");
   std::ofstream(dir / "scene.cfg") << kScenario;
@@ -159,7 +159,7 @@ GTEST_TEST(BenchmarkConfig, ScenarioByReferenceIsResolvedAgainstTheConfigFolder)
   EXPECT_EQ(c.benchmark.output, (dir / "bench").lexically_normal().string());
 }
 
-GTEST_TEST(BenchmarkConfig, BundledConfigsParse) {
+TEST(BenchmarkConfig, BundledConfigsParse) {
   for (const char* name : {"triple_wall.cfg", "multi_cost.cfg", "cube_wall.cfg"}) {
     const std::string path = std::string(PLIANT_TEST_DATA_DIR) + "/benchmarks/" + name;
     const BenchmarkConfig c = LoadBenchmarkConfig(path);  // no planner list: names unchecked here
@@ -174,7 +174,7 @@ GTEST_TEST(BenchmarkConfig, BundledConfigsParse) {
   EXPECT_EQ(names, (std::set<std::string>{"gradienttrrt", "trrt"}));
 }
 
-GTEST_TEST(BenchmarkConfig, RunSeedIsDeterministicDistinctAndPositive) {
+TEST(BenchmarkConfig, RunSeedIsDeterministicDistinctAndPositive) {
   EXPECT_EQ(RunSeed(1, 0, 0), RunSeed(1, 0, 0));
   std::set<std::uint32_t> seeds;
   for (std::size_t k = 0; k < 10; ++k)
@@ -191,19 +191,19 @@ GTEST_TEST(BenchmarkConfig, RunSeedIsDeterministicDistinctAndPositive) {
 
 // ------------------------------------------------------------------------------ bad input
 
-GTEST_TEST(BenchmarkConfigErrors, UnknownBenchmarkKeyNamesFileLineKeyAndValue) {
+TEST(BenchmarkConfigErrors, UnknownBenchmarkKeyNamesFileLineKeyAndValue) {
   const std::string m = ErrorOf([] { Parse(Config("", "max_time = 3\n")); });
   EXPECT_NE(m.find("bench.cfg:28: [benchmark] max_time = '3': unknown key"), std::string::npos) << m;
 }
 
-GTEST_TEST(BenchmarkConfigErrors, MissingRequiredKey) {
+TEST(BenchmarkConfigErrors, MissingRequiredKey) {
   std::string text = Config();
   text.erase(text.find("run_count = 7\n"), 14);
   const std::string m = ErrorOf([&] { Parse(text); });
   EXPECT_NE(m.find("[benchmark] is missing required key 'run_count'"), std::string::npos) << m;
 }
 
-GTEST_TEST(BenchmarkConfigErrors, BadValues) {
+TEST(BenchmarkConfigErrors, BadValues) {
   const std::pair<std::string, std::string> cases[] = {
       {"time_limit = 2.5", "bench.cfg:25: [benchmark] time_limit = '0': time_limit must be > 0"},
       {"mem_limit = 1024", "bench.cfg:26: [benchmark] mem_limit = 'abc': expected a number"},
@@ -226,7 +226,7 @@ GTEST_TEST(BenchmarkConfigErrors, BadValues) {
   EXPECT_NE(ErrorOf([] { Parse(Config("", "simplify = 1\n")); }).find("unmodified path"), std::string::npos);
 }
 
-GTEST_TEST(BenchmarkConfigErrors, UnknownPlannerNamesLineAndValue) {
+TEST(BenchmarkConfigErrors, UnknownPlannerNamesLineAndValue) {
   const std::string m = ErrorOf([] { Parse(Config("fancyrrt =\n")); });
   EXPECT_NE(m.find("bench.cfg:30: [planner] fancyrrt = '': unknown planner 'fancyrrt' (known: bitrrt, rrtstar, trrt)"),
             std::string::npos)
@@ -235,7 +235,7 @@ GTEST_TEST(BenchmarkConfigErrors, UnknownPlannerNamesLineAndValue) {
   EXPECT_NE(m2.find("bench.cfg:30: [planner] fancyrrt.range = '2': unknown planner"), std::string::npos) << m2;
 }
 
-GTEST_TEST(BenchmarkConfigErrors, MalformedPlannerLines) {
+TEST(BenchmarkConfigErrors, MalformedPlannerLines) {
   EXPECT_NE(ErrorOf([] { Parse(Config("trrt = 1\n")); }).find("bench.cfg:30: [planner] trrt = '1': a planner line"),
             std::string::npos);
   EXPECT_NE(ErrorOf([] {
@@ -253,7 +253,7 @@ GTEST_TEST(BenchmarkConfigErrors, MalformedPlannerLines) {
             std::string::npos);
 }
 
-GTEST_TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
+TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
   const std::pair<std::string, std::string> cases[] = {
       {"trrt.pliant.p = 1.5\n", "bench.cfg:30: [planner] trrt.pliant.p = '1.5': the Pareto weight p must be in [0, 1]"},
       {"trrt.pliant.p = -0.1\n",
@@ -275,7 +275,7 @@ GTEST_TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
   }
 }
 
-GTEST_TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {
+TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {
   std::string text = Config();
   text.erase(text.find("[planner]"));
   EXPECT_NE(ErrorOf([&] { Parse(text); }).find("bench.cfg: missing section [planner]"), std::string::npos);
@@ -290,7 +290,7 @@ GTEST_TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {
             std::string::npos);
 }
 
-GTEST_TEST(BenchmarkConfigErrors, UnknownSectionOrScenarioKey) {
+TEST(BenchmarkConfigErrors, UnknownSectionOrScenarioKey) {
   EXPECT_NE(ErrorOf([] { Parse(Config() + "[results]\nx = 1\n"); }).find("bench.cfg:30: unknown section [results]"),
             std::string::npos);
   std::string text = Config();
@@ -298,24 +298,28 @@ GTEST_TEST(BenchmarkConfigErrors, UnknownSectionOrScenarioKey) {
   EXPECT_NE(ErrorOf([&] { Parse(text); }).find("unknown key 'speed' in [problem]"), std::string::npos);
 }
 
-GTEST_TEST(BenchmarkConfigErrors, InlineScenarioAndReferenceTogether) {
+TEST(BenchmarkConfigErrors, MissingConfigFileIsAFileError) {
+  EXPECT_EQ(test::FileErrorOf([] { LoadBenchmarkConfig("/nonexistent/b.cfg"); }),
+            "/nonexistent/b.cfg: cannot open file: no such file");
+}
+
+TEST(BenchmarkConfigErrors, InlineScenarioAndReferenceTogether) {
   const std::string m = ErrorOf([] { Parse(Config("", "pliant.scenario = other.cfg\n")); });
   EXPECT_NE(m.find("bench.cfg:28: [benchmark] pliant.scenario = 'other.cfg': the config has its own [problem]"),
             std::string::npos)
       << m;
-  const std::string missing = ErrorOf([] {
+  // A missing referenced scenario is a FileError about that file, naming the line that refers to it.
+  const std::string missing = test::FileErrorOf([] {
     ParseBenchmarkConfig(
         "[benchmark]\npliant.scenario = nowhere.cfg\ntime_limit = 1\nmem_limit = 1\nrun_count = 1\n"
         "[planner]\ntrrt =\n",
         "dir/b.cfg");
   });
-  EXPECT_NE(
-      missing.find("dir/b.cfg:2: [benchmark] pliant.scenario = 'nowhere.cfg': no such scenario file: dir/nowhere.cfg"),
-      std::string::npos)
-      << missing;
+  EXPECT_EQ(missing,
+            "dir/nowhere.cfg: no such scenario file (named at dir/b.cfg:2: [benchmark] pliant.scenario = 'nowhere.cfg')");
 }
 
-GTEST_TEST(BenchmarkConfigErrors, ProblemObjectiveMustBeOurs) {
+TEST(BenchmarkConfigErrors, ProblemObjectiveMustBeOurs) {
   std::string text = Config();
   text.insert(text.find("[pliant.grid]"), "objective = length\n");
   EXPECT_NE(ErrorOf([&] { Parse(text); }).find("[problem] objective = 'length': pliant bench supports"),
@@ -325,7 +329,7 @@ GTEST_TEST(BenchmarkConfigErrors, ProblemObjectiveMustBeOurs) {
   EXPECT_NE(ErrorOf([&] { Parse(work); }).find("contradicts [problem] objective = work"), std::string::npos);
 }
 
-GTEST_TEST(BenchmarkConfigErrors, BadOverride) {
+TEST(BenchmarkConfigErrors, BadOverride) {
   EXPECT_NE(ErrorOf([] {
               Parse(Config(), {"benchmark:speed=3"});
             }).find("bench.cfg: override 'benchmark:speed=3': [benchmark] speed = '3': unknown key"),

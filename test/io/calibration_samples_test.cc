@@ -85,7 +85,7 @@ TEST(CalibrationSamplesTest, ReadsFilesAndReportsMissingOnes) {
   ASSERT_EQ(samples.size(), 2u);
   EXPECT_EQ(samples[1].measured, -98.0);
   std::filesystem::remove(file);
-  const std::string message = test::ConfigErrorOf([&] { ReadCalibrationSamples(file.string()); });
+  const std::string message = test::FileErrorOf([&] { ReadCalibrationSamples(file.string()); });
   EXPECT_NE(message.find("cannot open"), std::string::npos) << message;
   EXPECT_NE(message.find(file.string()), std::string::npos) << message;
 }

@@ -249,9 +249,11 @@ TEST(IniFile, BadOverridesAreErrors) {
 }
 
 TEST(IniFile, LoadRejectsMissingUnreadableEmptyAndBinaryFiles) {
-  EXPECT_EQ(ErrorOf([] { IniFile::Load("/nonexistent/x.cfg"); }), "/nonexistent/x.cfg: cannot open file: no such file");
+  // A missing or unreadable file is a FileError; bad content a ConfigError.
+  EXPECT_EQ(test::FileErrorOf([] { IniFile::Load("/nonexistent/x.cfg"); }),
+            "/nonexistent/x.cfg: cannot open file: no such file");
   const std::string dir = std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios";
-  EXPECT_EQ(ErrorOf([&] { IniFile::Load(dir); }), dir + ": cannot read file: it is a directory");
+  EXPECT_EQ(test::FileErrorOf([&] { IniFile::Load(dir); }), dir + ": cannot read file: it is a directory");
   EXPECT_EQ(ErrorOf([] { IniFile::Load(Fixture("empty.cfg")); }), Fixture("empty.cfg") + ": file is empty");
   EXPECT_EQ(ErrorOf([] { IniFile::Load(Fixture("comments_only.cfg")); }),
             Fixture("comments_only.cfg") + ": no [section] in file");
@@ -262,6 +264,30 @@ TEST(IniFile, LoadRejectsMissingUnreadableEmptyAndBinaryFiles) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.file(), Fixture("binary_nul.cfg"));
     EXPECT_EQ(e.line(), 2);
+  }
+}
+
+TEST(IniFile, ConfigErrorsCarryFileLineSectionKeyAndValue) {
+  const IniFile ini = IniFile::Parse("[pliant.grid]\nresolution = 0,5\nextra = 1\n", "g.cfg");
+  const IniSection& grid = ini.GetSection("pliant.grid");
+  try {
+    grid.Get("resolution").AsDouble();  // a decimal comma is not a number, whatever the locale
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "g.cfg:2: [pliant.grid] resolution = '0,5': expected a number");
+    EXPECT_EQ(e.file(), "g.cfg");
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.section(), "pliant.grid");
+    EXPECT_EQ(e.key(), "resolution");
+    EXPECT_EQ(e.value(), "0,5");
+  }
+  try {
+    grid.CheckAllConsumed();
+    ADD_FAILURE() << "no throw";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.key(), "extra");
+    EXPECT_EQ(e.value(), "1");
   }
 }
 

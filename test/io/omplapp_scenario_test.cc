@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
+
+#include "support/config_error_message.h"
 
 #include <pliant_test/test_data.h>
 
@@ -17,14 +20,10 @@ namespace {
 
 const std::filesystem::path kOmplApp = std::filesystem::path(PLIANT_SHARED_DATA_DIR) / "omplapp";
 
+// The message of whatever error f throws (fails the test if none is thrown).
 template <typename F>
 std::string ErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::ErrorOf<std::exception>(std::forward<F>(f));
 }
 
 // Easy's [problem] with the meshes in `dir`, plus `extra` sections.
@@ -103,8 +102,9 @@ TEST_F(OmplAppScenarioTest, NamedNodesBecomeSoft) {
 TEST_F(OmplAppScenarioTest, BadInputs) {
   // Missing mesh file.
   const Scenario missing = ParseScenario(EasyText(dir_, "", "no_such_env.dae"), "easy.cfg");
-  const std::string e1 = ErrorOf([&] { LoadScenarioMeshes(missing); });
-  EXPECT_NE(e1.find("cannot load mesh"), std::string::npos) << e1;
+  const std::string e1 = test::FileErrorOf([&] { LoadScenarioMeshes(missing); });
+  EXPECT_NE(e1.find("cannot open mesh file"), std::string::npos) << e1;
+  EXPECT_NE(e1.find("a mesh of scenario easy.cfg"), std::string::npos) << e1;
   EXPECT_NE(e1.find("no_such_env.dae"), std::string::npos) << e1;
   // Unknown node name: the message lists the nodes.
   const Scenario unknown = ParseScenario(EasyText(dir_, "[pliant.mesh.wall]\nmaterial = rigid\n"), "easy.cfg");

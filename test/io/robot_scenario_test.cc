@@ -59,6 +59,12 @@ int CountCells(const grid::VoxelGrid<deform::DeformationVoxel>& grid, bool rigid
   return n;
 }
 
+TEST(RobotScenario, MissingFilesAreFileErrors) {
+  const std::string missing = "/nonexistent/robot.cfg";
+  EXPECT_EQ(test::FileErrorOf([&] { LoadRobotScenario(missing); }), missing + ": cannot open file: no such file");
+  EXPECT_EQ(test::FileErrorOf([&] { IsRobotScenario(missing); }), missing + ": cannot open file: no such file");
+}
+
 TEST(RobotScenario, ExactRigidChecksAreTheDefault) {
   const RobotScenario s = LoadRobotScenario(Write("defaults", ""));
   EXPECT_TRUE(s.robot.self_collision);

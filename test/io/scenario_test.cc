@@ -123,9 +123,17 @@ TEST(Scenario, KeepsOmplAppKeysForLaterLayers) {
   EXPECT_EQ(s.problem.ompl_context[0], std::make_pair(std::string("longest_valid_segment_fraction"),
                                                       std::string("0.005")));
   // Meshes are loaded when building, not when reading.
-  const std::string missing = "k.cfg: cannot load mesh: r.dae: cannot open mesh file (no such file)";
-  EXPECT_EQ(ErrorOf([&] { BuildEnvironment(s); }), missing);
-  EXPECT_EQ(ErrorOf([&] { BuildBody(s); }), missing);
+  // A missing mesh is the mesh file's FileError (naming the scenario), not a ConfigError.
+  const std::string missing = "r.dae: cannot open mesh file (no such file) (a mesh of scenario k.cfg)";
+  EXPECT_EQ(test::FileErrorOf([&] { BuildEnvironment(s); }), missing);
+  EXPECT_EQ(test::FileErrorOf([&] { BuildBody(s); }), missing);
+}
+
+TEST(Scenario, MissingFilesAreFileErrors) {
+  const std::string missing = "/nonexistent/s.cfg";
+  EXPECT_EQ(test::FileErrorOf([&] { LoadScenario(missing); }), missing + ": cannot open file: no such file");
+  EXPECT_EQ(test::FileErrorOf([&] { LoadOmplAppProblem(missing); }), missing + ": cannot open file: no such file");
+  EXPECT_THROW(LoadScenario(missing), std::runtime_error);  // FileError's standard base
 }
 
 TEST(Scenario, ReadsOmplAppProblemsWithMeshes) {

@@ -79,7 +79,8 @@ const std::vector<std::string>& PlannerContextKeys();
 /// empty, a planner key outside it is an error.
 /// @throws ConfigError naming file, line, section, key and value for any unknown section or
 ///         key, missing or bad value, unknown planner, or an inline scenario next to
-///         `pliant.scenario`.
+///         `pliant.scenario`; FileError for a referenced scenario file that is missing or
+///         unreadable (the message names the config line that refers to it).
 BenchmarkConfig ReadBenchmarkConfig(const IniFile& ini, const std::vector<std::string>& scenario_overrides = {},
                                     const std::vector<std::string>& known_planners = {});
 
@@ -91,7 +92,8 @@ BenchmarkConfig ParseBenchmarkConfig(const std::string& text, const std::string&
                                      const std::vector<std::string>& overrides = {},
                                      const std::vector<std::string>& known_planners = {});
 
-/// ParseBenchmarkConfig for a file path. @throws ConfigError (also for unreadable files).
+/// ParseBenchmarkConfig for a file path. @throws FileError for a missing or unreadable file,
+/// ConfigError for bad content.
 BenchmarkConfig LoadBenchmarkConfig(const std::string& path, const std::vector<std::string>& overrides = {},
                                     const std::vector<std::string>& known_planners = {});
 

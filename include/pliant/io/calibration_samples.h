@@ -23,7 +23,8 @@ namespace pliant::io {
 ///         wrong number of fields, a bad value, or no samples.
 std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string& text, const std::string& name);
 
-/// ParseCalibrationSamples of a file. @throws ConfigError also for a missing or unreadable file.
+/// ParseCalibrationSamples of a file. @throws FileError for a missing or unreadable file,
+/// ConfigError for bad content.
 std::vector<deform::CalibrationSample> ReadCalibrationSamples(const std::string& path);
 
 }  // namespace pliant::io

@@ -75,8 +75,8 @@ bool IsRobotScenario(const std::string& path);
 
 /// Reads a robot scenario, applying SECTION:KEY=VALUE overrides first. Relative paths in
 /// [pliant.robot] resolve against `data_dir` (itself relative to the file's directory; default
-/// the file's directory). @throws ConfigError (file:line) for anything missing or malformed,
-/// unknown sections or keys.
+/// the file's directory). @throws FileError for a missing or unreadable file; ConfigError
+/// (file:line) for anything missing or malformed, unknown sections or keys.
 RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The robot's tree (io::LoadRobot with the scenario's package paths). Checks that start.q and

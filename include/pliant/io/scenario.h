@@ -136,8 +136,9 @@ struct ScenarioMeshData {
   Eigen::AlignedBox3d world_bounds;   ///< Bounds of all world triangles (empty without `world`).
 };
 
-/// Loads the robot and world meshes. @throws ConfigError for a missing or unreadable mesh
-/// (with the loader's message) and for a `[pliant.mesh.NODE]` that names no node of the world.
+/// Loads the robot and world meshes. @throws FileError for a missing, unreadable or invalid mesh
+/// (the loader's message, naming the scenario), ConfigError for a `[pliant.mesh.NODE]` that
+/// names no node of the world.
 ScenarioMeshData LoadScenarioMeshes(const Scenario& scenario);
 
 /// The environment grid of a mesh world: `[pliant.grid]` if given, else the world bounds cut
@@ -164,16 +165,19 @@ Scenario ReadScenario(const IniFile& ini);
 Scenario ParseScenario(const std::string& text, const std::string& name,
                        const std::vector<std::string>& overrides = {});
 
-/// LoadScenario for a file path. @throws ConfigError (also for missing or unreadable files).
+/// LoadScenario for a file path. @throws FileError for a missing or unreadable file,
+/// ConfigError for bad content.
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// LoadScenario, except that OMPL.app's `[benchmark]` and `[planner]` sections are accepted
-/// and ignored, so `pliant plan` reads OMPL.app problem files unmodified. @throws ConfigError.
+/// and ignored, so `pliant plan` reads OMPL.app problem files unmodified. @throws ConfigError /
+/// FileError as LoadScenario.
 Scenario LoadOmplAppProblem(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The environment grid: Empty everywhere, then the environment shapes in file order with the
 /// grid's padding (deform::RasterizeShapes); for a mesh world, BuildMeshEnvironment with every
-/// part. @throws ConfigError if the scenario has neither a grid nor a world mesh.
+/// part. @throws ConfigError if the scenario has neither a grid nor a world mesh; FileError as
+/// LoadScenarioMeshes.
 std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildEnvironment(const Scenario& scenario);
 
 /// The body: PointBody::FromShapes of the body shapes, or the robot mesh sampled at the mesh
