@@ -19,12 +19,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <ompl/config.h>
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
+#include <pliant/core/number_parser.h>
 #include <pliant/io/benchmark_log.h>
 
 #include "bench_internal.h"
@@ -379,8 +381,9 @@ int RunBench(const BenchOptions& options, const std::string& argv0) {
       const bool exact = row["solved BOOLEAN"] == "1";
       if (b.save_paths == io::SavePaths::kAll) {
         WriteFileAtomically((out_dir / file).string(), [&](std::ostream& o) { o << path; });
-      } else if (exact && length != row.end() && std::stod(length->second) < shortest[run.config].first) {
-        shortest[run.config] = {std::stod(length->second), path};
+      } else if (exact && length != row.end()) {
+        const std::optional<double> l = core::ParseDouble(length->second);  // written by bench-run
+        if (l && *l < shortest[run.config].first) shortest[run.config] = {*l, path};
       }
     }
     log.planners[log_index[run.config]].runs.push_back(std::move(row));

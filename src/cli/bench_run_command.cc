@@ -17,6 +17,8 @@
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
+#include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 #include <pliant/io/benchmark_log.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
@@ -87,7 +89,9 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   const auto make_problem = [&]() {
     try {
       return ompl_bridge::MakeDeformationProblem(WithContext(config.scenario, p), options);
-    } catch (const io::ConfigError&) {
+    } catch (const ConfigError&) {
+      throw;
+    } catch (const FileError&) {  // a missing mesh is the mesh file's error, not the config's
       throw;
     } catch (const std::exception& e) {
       FailAt(p.file, p.line, where + ": " + e.what());
@@ -103,7 +107,7 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   og::SimpleSetup& setup = *result.problem.setup;
   std::optional<double> threshold = config.scenario.problem.objective_threshold;
   for (const io::BenchmarkSetting& c : p.context)
-    if (c.key == "objective.threshold") threshold = std::stod(c.value);  // checked by the reader
+    if (c.key == "objective.threshold") threshold = core::ParseDouble(c.value).value();  // checked by the reader
   if (threshold) setup.getOptimizationObjective()->setCostThreshold(ob::Cost(*threshold));
 
   const ompl_bridge::PlannerRegistry registry = ompl_bridge::PlannerRegistry::Default();

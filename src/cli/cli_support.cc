@@ -12,6 +12,8 @@
 
 #include <ompl/util/Console.h>
 
+#include <pliant/core/error.h>
+
 namespace fs = std::filesystem;
 
 namespace pliant::cli {
@@ -30,8 +32,8 @@ std::string FindBundledScenario(const std::string& file, const std::string& argv
     if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
     searched += "\n  " + candidate.lexically_normal().string();
   }
-  throw std::runtime_error("bundled scenario '" + file + "' not found; searched:" + searched +
-                           "\n(set PLIANT_DATA_DIR to the folder that holds scenarios/)");
+  throw FileError(file, "bundled scenario not found; searched:" + searched +
+                            "\n(set PLIANT_DATA_DIR to the folder that holds scenarios/)");
 }
 
 std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>& items, const std::string& option) {
@@ -39,10 +41,10 @@ std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>
   for (const std::string& item : items) {
     const std::size_t eq = item.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument(option + " expects KEY=VALUE, got '" + item + "'");
+      throw ArgumentError(option + " expects KEY=VALUE, got '" + item + "'");
     const std::string key = item.substr(0, eq);
     if (!result.emplace(key, item.substr(eq + 1)).second)
-      throw std::invalid_argument(option + ": key '" + key + "' given twice");
+      throw ArgumentError(option + ": key '" + key + "' given twice");
   }
   return result;
 }
@@ -51,16 +53,16 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + temporary + "'");
+    if (!out) throw FileError(temporary, "cannot open for writing");
     write(out);
     out.flush();
-    if (!out) throw std::runtime_error("error while writing '" + temporary + "'");
+    if (!out) throw FileError(temporary, "error while writing");
   }
   std::error_code ec;
   fs::rename(temporary, path, ec);
   if (ec) {
     fs::remove(temporary, ec);
-    throw std::runtime_error("cannot move '" + temporary + "' to '" + path + "'");
+    throw FileError(path, "cannot move '" + temporary + "' here");
   }
 }
 

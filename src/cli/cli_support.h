@@ -12,16 +12,16 @@
 namespace pliant::cli {
 
 /// Where the bundled scenarios are: $PLIANT_DATA_DIR/scenarios, then <exe>/../share/pliant/
-/// scenarios (install tree), then the source tree's data/scenarios. @throws std::runtime_error
-/// listing the places searched if `file` is in none of them.
+/// scenarios (install tree), then the source tree's data/scenarios. @throws FileError listing
+/// the places searched if `file` is in none of them.
 std::string FindBundledScenario(const std::string& file, const std::string& argv0);
 
-/// Parses "KEY=VALUE" options into a map. @throws std::invalid_argument naming the option for
+/// Parses "KEY=VALUE" options into a map. @throws ArgumentError naming the option for
 /// a missing '=' or empty key, or a key given twice.
 std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>& items, const std::string& option);
 
 /// Writes a file atomically: `write` fills a temporary file next to `path`, which is then
-/// renamed over it. @throws std::runtime_error naming the path on any I/O failure.
+/// renamed over it. @throws FileError naming the path on any I/O failure.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
 /// Routes OMPL's log to stderr (so stdout stays clean for --json) at the given verbosity.

@@ -8,6 +8,7 @@
 
 #include <pliant/ompl_bridge/planner_registry.h>
 
+#include "command_line.h"
 #include "commands.h"
 
 int main(int argc, char** argv) {
@@ -24,11 +25,11 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--objective", plan.objective, "auto | weighted | work | integral")->capture_default_str();
   plan_cmd->add_option("--variant", plan.variant, "deformation term of the weighted objective: swept | per_state")
       ->capture_default_str();
-  plan_cmd->add_option("--p", plan.p, "Pareto weight p of (1-p)*length + p*deformation")
+  AddNumberOption(plan_cmd, "--p", plan.p, "Pareto weight p of (1-p)*length + p*deformation")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  plan_cmd->add_option("--seed", plan.seed, "OMPL random seed")->capture_default_str();
-  plan_cmd->add_option("--time", plan.time, "Planning time limit, seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  AddNumberOption(plan_cmd, "--seed", plan.seed, "OMPL random seed")->capture_default_str();
+  AddNumberOption(plan_cmd, "--time", plan.time, "Planning time limit, seconds")->check(CLI::PositiveNumber)->capture_default_str();
   plan_cmd->add_option("--out", plan.out_dir, "Write path.csv, scene.svg and scene.ply into this folder");
   plan_cmd->add_flag("--json", plan.json, "Print exactly one JSON object on stdout");
   plan_cmd->add_flag("--verbose,-v", plan.verbose, "Show OMPL's log on stderr");
@@ -44,8 +45,8 @@ int main(int argc, char** argv) {
   BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "Benchmark planners on a config; write an OMPL .log");
   bench_cmd->add_option("config", bench.config, "Benchmark config (.cfg, docs/benchmarking.md)")->required();
-  bench_cmd->add_option("--runs", bench.runs, "Runs per planner config (replaces run_count)")->check(CLI::PositiveNumber);
-  bench_cmd->add_option("--time", bench.time, "Seconds per run (replaces time_limit)")->check(CLI::PositiveNumber);
+  AddNumberOption(bench_cmd, "--runs", bench.runs, "Runs per planner config (replaces run_count)")->check(CLI::PositiveNumber);
+  AddNumberOption(bench_cmd, "--time", bench.time, "Seconds per run (replaces time_limit)")->check(CLI::PositiveNumber);
   bench_cmd->add_option("--out", bench.out, "Log file (default: <output>/<config stem>.log)");
   bench_cmd->add_option("--shard", bench.shard, "Run only shard I of N (I/N): global run index mod N == I-1");
   bench_cmd->add_option("--define,-D", bench.defines, "Override SECTION:KEY=VALUE (repeatable)");
@@ -57,11 +58,11 @@ int main(int argc, char** argv) {
   CLI::App* bench_run_cmd = app.add_subcommand("bench-run", "One benchmark run (used by bench); prints JSON");
   bench_run_cmd->group("");  // hidden
   bench_run_cmd->add_option("config", bench_run.config, "Benchmark config")->required();
-  bench_run_cmd->add_option("--index", bench_run.index, "Planner config index (file order, from 0)");
-  bench_run_cmd->add_option("--run", bench_run.run, "Run index (from 0)");
-  CLI::Option* seed_option = bench_run_cmd->add_option("--seed", bench_run_seed, "Seed (default: derived)");
-  bench_run_cmd->add_option("--time", bench_run.time, "Seconds (default: time_limit)");
-  bench_run_cmd->add_option("--mem-limit", bench_run.mem_limit_mb, "Address-space limit, MB (default: none)");
+  AddNumberOption(bench_run_cmd, "--index", bench_run.index, "Planner config index (file order, from 0)");
+  AddNumberOption(bench_run_cmd, "--run", bench_run.run, "Run index (from 0)");
+  CLI::Option* seed_option = AddNumberOption(bench_run_cmd, "--seed", bench_run_seed, "Seed (default: derived)");
+  AddNumberOption(bench_run_cmd, "--time", bench_run.time, "Seconds (default: time_limit)");
+  AddNumberOption(bench_run_cmd, "--mem-limit", bench_run.mem_limit_mb, "Address-space limit, MB (default: none)");
   bench_run_cmd->add_option("--define,-D", bench_run.defines, "Override SECTION:KEY=VALUE (repeatable)");
   bench_run_cmd->add_flag("--save-path", bench_run.save_path, "Include the solution path matrix");
   bench_run_cmd->add_flag("--verbose,-v", bench_run.verbose, "Show OMPL's log on stderr");
@@ -69,15 +70,15 @@ int main(int argc, char** argv) {
   VoxelizeOptions voxelize;
   CLI::App* voxelize_cmd = app.add_subcommand("voxelize", "Voxelize a mesh file into a grid file of materials");
   voxelize_cmd->add_option("mesh", voxelize.mesh, "Mesh file (.dae, .stl, .obj, .ply, .off)")->required();
-  voxelize_cmd->add_option("--resolution,-r", voxelize.resolution, "Cell edge, metres")->required();
+  AddNumberOption(voxelize_cmd, "--resolution,-r", voxelize.resolution, "Cell edge, metres")->required();
   voxelize_cmd->add_option("--material", voxelize.materials,
                            "D,S,ID for the whole mesh (default 0,1,1: rigid) or NODE=D,S,ID for a scene node (repeatable)");
-  voxelize_cmd->add_option("--padding", voxelize.padding, "Obstacle padding, metres")->capture_default_str();
-  voxelize_cmd->add_option("--margin", voxelize.margin, "Empty cells around the mesh")->capture_default_str();
-  voxelize_cmd->add_option("--scale", voxelize.scale, "Factor after the file's unit (0.001 for mm STL)")->capture_default_str();
+  AddNumberOption(voxelize_cmd, "--padding", voxelize.padding, "Obstacle padding, metres")->capture_default_str();
+  AddNumberOption(voxelize_cmd, "--margin", voxelize.margin, "Empty cells around the mesh")->capture_default_str();
+  AddNumberOption(voxelize_cmd, "--scale", voxelize.scale, "Factor after the file's unit (0.001 for mm STL)")->capture_default_str();
   voxelize_cmd->add_option("--frame", voxelize.frame, "zup (file frame, Z up) | assimp (OMPL.app's frame)")->capture_default_str();
   voxelize_cmd->add_flag("--shell-only", voxelize.shell_only, "Surface cells only (no interior fill)");
-  voxelize_cmd->add_option("--threads", voxelize.threads, "Threads (0: all)")->capture_default_str();
+  AddNumberOption(voxelize_cmd, "--threads", voxelize.threads, "Threads (0: all)")->capture_default_str();
   voxelize_cmd->add_option("--out,-o", voxelize.out, "Grid file to write (.pgrid)")->required();
   voxelize_cmd->add_flag("--json", voxelize.json, "Print exactly one JSON object on stdout");
 
@@ -96,7 +97,7 @@ int main(int argc, char** argv) {
   calibrate_cmd->add_option("samples", calibrate.samples, "Samples CSV (docs/file_formats.md)")->required();
   calibrate_cmd->add_option("--paths", calibrate.paths, "Paths whose factors form the final factor (a,b,...)")
       ->delimiter(',');
-  calibrate_cmd->add_option("--noise-floor", calibrate.noise_floor, "Subtracted from |measured|, clamped at 0")
+  AddNumberOption(calibrate_cmd, "--noise-floor", calibrate.noise_floor, "Subtracted from |measured|, clamped at 0")
       ->check(CLI::NonNegativeNumber);
   calibrate_cmd->add_flag("--json", calibrate.json, "Print exactly one JSON object on stdout");
 

@@ -15,6 +15,7 @@
 #include <pliant/planning/pareto_sweep.h>
 
 #include "cli_support.h"
+#include "command_line.h"
 #include "commands.h"
 #include "scene_drawing.h"
 
@@ -45,18 +46,18 @@ planning::LatticeState Snap(const planning::DeformationAStar& astar, const io::S
   if (!cell) {
     std::ostringstream out;
     out << file << ": the " << what << " (" << pose.position.transpose() << ") lies outside the grid";
-    throw std::invalid_argument(out.str());
+    throw ArgumentError(out.str());
   }
   planning::LatticeState s{*cell, 0};
   if (astar.params().lattice == planning::LatticeKind::kSE2) {
     s.yaw_index = static_cast<int>(std::lround(pose.theta / astar.params().yaw_step));
     const double dz = std::abs(g.CellCenter(*cell).z() - pose.position.z());
     if (dz > 1e-9 * g.resolution())
-      throw std::invalid_argument(file + ": the se2 plane z = " + FormatNumber(pose.position.z()) +
+      throw ArgumentError(file + ": the se2 plane z = " + FormatNumber(pose.position.z()) +
                                   " is not at a cell-centre height (the lattice needs z = " +
                                   FormatNumber(g.CellCenter(*cell).z()) + ")");
     if (!astar.IsLatticeState(s))
-      throw std::invalid_argument(file + ": the " + what + " yaw " + FormatNumber(pose.theta) +
+      throw ArgumentError(file + ": the " + what + " yaw " + FormatNumber(pose.theta) +
                                   " is beyond the lattice's yaw limit");
   }
   return s;
@@ -216,10 +217,10 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0) {
       options.scenario.empty() ? FindBundledScenario(kDefaultScenario, argv0) : options.scenario;
   const io::Scenario scenario = io::LoadScenario(scenario_path, options.defines);
   if (scenario.problem.state_space == model::RigidBodySpace::kSE3)
-    throw std::invalid_argument(scenario_path + ": pliant pareto runs the A* lattice, which covers r3 and se2; "
+    throw ArgumentError(scenario_path + ": pliant pareto runs the A* lattice, which covers r3 and se2; "
                                 "this scenario's state space is se3");
   planning::ParetoSweepParams params;
-  params.pareto_weights = planning::ParseParetoWeights(options.p);
+  params.pareto_weights = ParseParetoWeights(options.p);
   params.astar.lattice = scenario.problem.state_space == model::RigidBodySpace::kSE2 ? planning::LatticeKind::kSE2
                                                                                      : planning::LatticeKind::kTranslation3;
   deform::DeformationCostModelParams model_params;

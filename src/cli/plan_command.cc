@@ -28,7 +28,7 @@ namespace {
 deform::PathCostVariant ParseVariant(const std::string& name) {
   if (name == "swept") return deform::PathCostVariant::kSweptOnce;
   if (name == "per_state") return deform::PathCostVariant::kPerState;
-  throw std::invalid_argument("--variant must be swept or per_state, got '" + name + "'");
+  throw ArgumentError("--variant must be swept or per_state, got '" + name + "'");
 }
 
 void WritePathCsv(const ompl_bridge::DeformationProblem& problem, const og::PathGeometric& path, std::ostream& out) {

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -14,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 #include <pliant/core/parallel_for.h>
 #include <pliant/io/grid_file.h>
 #include <pliant/io/mesh_loader.h>
@@ -39,26 +42,20 @@ deform::DeformationVoxel ParseMaterial(const std::string& text, const std::strin
     else if (c != ' ') fields.back() += c;
   }
   if (fields.size() != 3)
-    throw std::invalid_argument(option + ": expected D,S,ID (deformability, sensitivity, object id), got '" + text + "'");
-  auto number = [&](const std::string& field, const char* what) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(field, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (field.empty() || used != field.size())
-      throw std::invalid_argument(option + ": " + what + " '" + field + "' is not a number");
-    return v;
+    throw ArgumentError(option + ": expected D,S,ID (deformability, sensitivity, object id), got '" + text + "'");
+  auto number = [&](const std::string& field, const char* what, core::InfPolicy inf) {
+    const std::optional<double> v = core::ParseDouble(field, inf);
+    if (!v) throw ArgumentError(option + ": " + what + " '" + field + "' is not a number");
+    return *v;
   };
-  const double d = number(fields[0], "deformability"), s = number(fields[1], "sensitivity"), id = number(fields[2], "object id");
-  if (!(id >= 0.0 && id <= std::numeric_limits<std::uint32_t>::max() && std::floor(id) == id))
-    throw std::invalid_argument(option + ": object id '" + fields[2] + "' must be an integer in [0, 4294967295]");
-  const deform::DeformationVoxel v{static_cast<float>(d), static_cast<float>(s), static_cast<std::uint32_t>(id)};
+  const double d = number(fields[0], "deformability", core::InfPolicy::kReject);
+  const double s = number(fields[1], "sensitivity", core::InfPolicy::kAllow);
+  const std::optional<std::uint32_t> id = core::ParseInteger<std::uint32_t>(fields[2]);
+  if (!id) throw ArgumentError(option + ": object id '" + fields[2] + "' must be an integer in [0, 4294967295]");
+  const deform::DeformationVoxel v{static_cast<float>(d), static_cast<float>(s), *id};
   deform::ValidateDeformationVoxel(v, option);
   if (!v.is_material())
-    throw std::invalid_argument(option + ": material '" + text + "' occupies nothing (it needs D 0 or S > 0)");
+    throw ArgumentError(option + ": material '" + text + "' occupies nothing (it needs D 0 or S > 0)");
   return v;
 }
 
@@ -73,11 +70,11 @@ std::vector<MaterialRule> ParseRules(const std::vector<std::string>& items) {
     MaterialRule rule;
     if (eq != std::string::npos) {
       rule.node = item.substr(0, eq);
-      if (rule.node.empty()) throw std::invalid_argument(option + ": empty node name before '='");
+      if (rule.node.empty()) throw ArgumentError(option + ": empty node name before '='");
       for (const MaterialRule& r : rules)
-        if (r.node == rule.node) throw std::invalid_argument(option + ": node '" + rule.node + "' is given twice");
+        if (r.node == rule.node) throw ArgumentError(option + ": node '" + rule.node + "' is given twice");
     } else if (have_default) {
-      throw std::invalid_argument(option + ": a material for the whole mesh (D,S,ID without NODE=) is given twice");
+      throw ArgumentError(option + ": a material for the whole mesh (D,S,ID without NODE=) is given twice");
     } else {
       have_default = true;
     }
@@ -96,17 +93,17 @@ nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 int RunVoxelize(const VoxelizeOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(std::isfinite(options.resolution) && options.resolution > 0.0))
-    throw std::invalid_argument("--resolution must be finite and > 0, got " + FormatNumber(options.resolution));
+    throw ArgumentError("--resolution must be finite and > 0, got " + FormatNumber(options.resolution));
   if (!(std::isfinite(options.padding) && options.padding >= 0.0))
-    throw std::invalid_argument("--padding must be finite and >= 0, got " + FormatNumber(options.padding));
-  if (options.margin < 0) throw std::invalid_argument("--margin must be >= 0, got " + std::to_string(options.margin));
+    throw ArgumentError("--padding must be finite and >= 0, got " + FormatNumber(options.padding));
+  if (options.margin < 0) throw ArgumentError("--margin must be >= 0, got " + std::to_string(options.margin));
   std::vector<MaterialRule> rules = ParseRules(options.materials);
 
   io::MeshLoadOptions load;
   load.scale = options.scale;
   if (options.frame == "zup") load.frame = io::MeshFrame::kZUp;
   else if (options.frame == "assimp") load.frame = io::MeshFrame::kAsImported;
-  else throw std::invalid_argument("--frame must be zup or assimp, got '" + options.frame + "'");
+  else throw ArgumentError("--frame must be zup or assimp, got '" + options.frame + "'");
   const std::vector<io::MeshPart> parts = io::LoadMeshParts(options.mesh, load);
 
   // Group the parts by rule: the whole-mesh rule first, then the named ones in the order given,
@@ -131,7 +128,7 @@ int RunVoxelize(const VoxelizeOptions& options) {
     if (!rules[r].node.empty() && !used[r]) {
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw std::invalid_argument("--material: no part of " + options.mesh + " is named '" + rules[r].node +
+      throw ArgumentError("--material: no part of " + options.mesh + " is named '" + rules[r].node +
                                   "' (parts: " + known + ")");
     }
 

@@ -30,6 +30,13 @@ std::shared_ptr<const deform::DeformationCostModel> TripleWallModel() {
   return model;
 }
 
+// The 101 weights 0, 0.01, ..., 1 of `pliant pareto`'s default sweep.
+std::vector<double> Weights101() {
+  std::vector<double> w;
+  for (int i = 0; i <= 100; ++i) w.push_back(i / 100.0);
+  return w;
+}
+
 void SetCounters(benchmark::State& state, std::int64_t expansions, std::int64_t evaluated) {
   const auto n = static_cast<double>(state.iterations());
   state.counters["expansions"] = benchmark::Counter(static_cast<double>(expansions) / n);
@@ -39,7 +46,7 @@ void SetCounters(benchmark::State& state, std::int64_t expansions, std::int64_t 
 
 void BM_TripleWallSweep101(benchmark::State& state) {
   planning::ParetoSweepParams params;
-  params.pareto_weights = planning::ParseParetoWeights("0:0.01:1");
+  params.pareto_weights = Weights101();
   std::int64_t expansions = 0, evaluated = 0;
   std::size_t classes = 0;
   for (auto _ : state) {
@@ -58,7 +65,7 @@ BENCHMARK(BM_TripleWallSweep101)->Unit(benchmark::kSecond)->Iterations(1);
 // thread's CPU clock; `sweep/bare` is the median over iterations of the two times' ratio.
 void BM_PairedSweepOverBareAStar(benchmark::State& state) {
   planning::ParetoSweepParams params;
-  params.pareto_weights = planning::ParseParetoWeights("0:0.01:1");
+  params.pareto_weights = Weights101();
   std::vector<double> ratios;
   double bare_total = 0.0, sweep_total = 0.0;
   for (auto _ : state) {

@@ -1,3 +1,5 @@
+# Unit tests of the command-line value parsing (src/cli/command_line.h).
+pliant_add_test(cli_command_line_test command_line_test.cc LIBS pliant_cli_command_line)
 # End-to-end tests of the pliant executable.
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 pliant_add_test(pliant_cli_test pliant_cli_test.cc LIBS nlohmann_json::nlohmann_json)

@@ -2,7 +2,8 @@
 /// @file
 /// Tests of the Pareto sweep: the triple-wall sweep of research notes §7.1 run through
 /// RunParetoSweep (weighted optimality across runs, monotonicity, front, path classes), the
-/// multi-cost scene's halves, the passage map on a toy wall, and the weight parser.
+/// multi-cost scene's halves and the passage map on a toy wall. (The weight parser of `pliant
+/// pareto` is tested in test/cli/command_line_test.cc.)
 #include <pliant/planning/pareto_sweep.h>
 
 #include <cmath>
@@ -35,6 +36,13 @@ ParetoSweepResult Sweep(const std::shared_ptr<const DeformationCostModel>& model
   ParetoSweepParams params;
   params.pareto_weights = weights;
   return RunParetoSweep(model, start, goal, params);
+}
+
+// The n + 1 weights 0, 1/n, ..., 1 (each the double nearest to the exact fraction).
+std::vector<double> EvenWeights(int n) {
+  std::vector<double> w;
+  for (int i = 0; i <= n; ++i) w.push_back(static_cast<double>(i) / n);
+  return w;
 }
 
 const LatticeState kTripleStart{grid::GridIndex(24, 6, 24), 0}, kTripleGoal{grid::GridIndex(6, 60, 24), 0};
@@ -183,7 +191,7 @@ TEST(ParetoSweepTest, MultiCostWithClosedHolesPrefersTheCheapHalvesAsPGrows) {
   // wall 2), which lie off the straight line.
   const auto model = ScenarioModel({"pliant.box.wall1_hole:material=dear", "pliant.box.wall2_hole:material=dear"});
   const ParetoSweepResult r =
-      Sweep(model, kMultiStart, kMultiGoal, ParseParetoWeights("0:0.05:1"));
+      Sweep(model, kMultiStart, kMultiGoal, EvenWeights(20));
   ExpectWeightedOptimalAndMonotone(r);
   double last_fraction = -1.0;
   for (const ParetoSweepRun& run : r.runs) {
@@ -271,38 +279,6 @@ TEST(ParetoSweepTest, PassageMapSeparatesHolesAndIgnoresShifts) {
   EXPECT_TRUE(map.Classify(std::vector<LatticeState>{{grid::GridIndex(0, 0, 0), 0}}, {0.0}).empty());
   EXPECT_THROW(map.Classify(straight(3, 5), {0.0}), std::invalid_argument);
   EXPECT_NE(map.DescribeKey(a).find("empty region"), std::string::npos);
-}
-
-TEST(ParetoSweepTest, ParsesWeightRangesExactly) {
-  const std::vector<double> w = ParseParetoWeights("0:0.01:1");
-  ASSERT_EQ(w.size(), 101u);
-  EXPECT_EQ(w.front(), 0.0);
-  EXPECT_EQ(w.back(), 1.0);
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    char literal[16];
-    std::snprintf(literal, sizeof literal, i == 100 ? "1" : "0.%02zu", i);
-    EXPECT_EQ(w[i], std::stod(literal)) << literal;  // the double nearest the decimal literal
-  }
-  EXPECT_EQ(ParseParetoWeights("0:0.1:0.3"), (std::vector<double>{0.0, 0.1, 0.2, 0.3}));  // 3·0.1 > 0.3 in doubles
-  EXPECT_EQ(ParseParetoWeights("0.2:0.3:1"), (std::vector<double>{0.2, 0.5, 0.8}));
-  EXPECT_EQ(ParseParetoWeights("0.5:0.1:0.5"), (std::vector<double>{0.5}));
-  EXPECT_EQ(ParseParetoWeights(" 0.25 "), (std::vector<double>{0.25}));
-  EXPECT_EQ(ParseParetoWeights("0,0.5, 1"), (std::vector<double>{0.0, 0.5, 1.0}));
-  EXPECT_EQ(ParseParetoWeights("1:0.5:1"), (std::vector<double>{1.0}));
-}
-
-TEST(ParetoSweepTest, RejectsBadWeightRanges) {
-  for (const char* bad : {"", ":", "a:0.1:1", "0:0:1", "0:-0.1:1", "0.5:0.1:0.2", "0:0.1:1.5", "-0.1:0.1:1", "0:0.1",
-                          "0:0.1:1:2", "nan:0.1:1", "0:nan:1", "0:inf:1", "0:1e-9:1", "0,1.5", "0,,1", "0:0.1,1", "inf",
-                          "0.5x", "0:0.1:1e"}) {
-    EXPECT_THROW(ParseParetoWeights(bad), std::invalid_argument) << "'" << bad << "'";
-  }
-  try {
-    ParseParetoWeights("0:0:1");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("STEP must be > 0"), std::string::npos) << e.what();
-  }
 }
 
 TEST(ParetoSweepTest, RejectsBadSweepInputs) {

@@ -36,67 +36,6 @@
 
 namespace pliant::planning {
 
-/// Largest number of weights ParseParetoWeights accepts.
-inline constexpr std::size_t kMaxParetoWeights = 100001;
-
-/// Parses a list of Pareto weights: "FROM:STEP:TO" (inclusive; 0 <= FROM <= TO <= 1, STEP > 0),
-/// or one value "P", or a comma list "P1,P2,...". Range values are FROM + i·STEP for
-/// i = 0 .. floor((TO − FROM)/STEP + 1e-9), each rounded to 12 decimals (so 0:0.01:1 gives the
-/// 101 values 0, 0.01, ..., 1 and 0.07 equals the literal 0.07); a last value within 1e-9·STEP
-/// of TO is TO.
-/// @throws std::invalid_argument naming the text and the bad part (not a number, NaN, outside
-///         [0, 1], STEP <= 0, FROM > TO, more than kMaxParetoWeights values).
-inline std::vector<double> ParseParetoWeights(const std::string& text) {
-  const auto number = [&](const std::string& part, const char* what) {
-    const char* begin = part.c_str();
-    char* end = nullptr;
-    const double v = std::strtod(begin, &end);
-    PLIANT_THROW_UNLESS(!part.empty() && end != begin && *end == '\0' && std::isfinite(v),
-                        "Pareto weights '" << text << "': " << what << " '" << part << "' is not a finite number");
-    return v;
-  };
-  const auto in_unit = [&](double v, const char* what) {
-    PLIANT_THROW_UNLESS(v >= 0.0 && v <= 1.0, "Pareto weights '" << text << "': " << what << " " << v
-                                                                 << " is outside [0, 1]");
-    return v;
-  };
-  const auto split = [](const std::string& s, char sep) {
-    std::vector<std::string> parts(1);
-    for (char c : s) {
-      if (c == sep) parts.emplace_back();
-      else if (c != ' ' && c != '\t') parts.back() += c;
-    }
-    return parts;
-  };
-  PLIANT_THROW_UNLESS(text.find(':') == std::string::npos || text.find(',') == std::string::npos,
-                      "Pareto weights '" << text << "': use FROM:STEP:TO or a comma list, not both");
-  if (text.find(':') == std::string::npos) {
-    std::vector<double> values;
-    for (const std::string& part : split(text, ',')) values.push_back(in_unit(number(part, "value"), "value"));
-    PLIANT_THROW_UNLESS(values.size() <= kMaxParetoWeights, "Pareto weights '" << text << "': too many values");
-    return values;
-  }
-  const std::vector<std::string> parts = split(text, ':');
-  PLIANT_THROW_UNLESS(parts.size() == 3, "Pareto weights '" << text << "': expected FROM:STEP:TO, got "
-                                                            << parts.size() << " fields");
-  const double from = in_unit(number(parts[0], "FROM"), "FROM");
-  const double step = number(parts[1], "STEP");
-  const double to = in_unit(number(parts[2], "TO"), "TO");
-  PLIANT_THROW_UNLESS(step > 0.0, "Pareto weights '" << text << "': STEP must be > 0, got " << step);
-  PLIANT_THROW_UNLESS(from <= to, "Pareto weights '" << text << "': FROM " << from << " is greater than TO " << to);
-  const double span = (to - from) / step + 1e-9;
-  PLIANT_THROW_UNLESS(span < static_cast<double>(kMaxParetoWeights),
-                      "Pareto weights '" << text << "': more than " << kMaxParetoWeights << " values");
-  const auto n = static_cast<std::size_t>(std::floor(span)) + 1;
-  std::vector<double> values(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double v = from + static_cast<double>(i) * step;
-    values[i] = std::clamp(std::round(v * 1e12) / 1e12, 0.0, 1.0);
-  }
-  if (std::abs(values.back() - to) <= 1e-9 * step) values.back() = to;
-  return values;
-}
-
 /// Parameters of RunParetoSweep.
 struct ParetoSweepParams {
   /// The weights p, in the order they are run (each in [0, 1]; duplicates allowed).
