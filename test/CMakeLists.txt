@@ -27,6 +27,32 @@ if(PLIANT_WITH_OMPL)
   add_subdirectory(conformance)
 endif()
 
+# Umbrella headers: each compiles alone (one generated file per umbrella, compiled with the tests
+# against its layer's target), and each includes every public header of its folder (a ctest).
+set(pliant_umbrella_layers core grid deform model planning)
+set(pliant_umbrella_target_core pliant::pliant)
+set(pliant_umbrella_target_grid pliant::pliant)
+set(pliant_umbrella_target_deform pliant::pliant)
+set(pliant_umbrella_target_model pliant::pliant)
+set(pliant_umbrella_target_planning pliant::pliant)
+if(PLIANT_WITH_OMPL)
+  list(APPEND pliant_umbrella_layers collision io ompl_bridge)
+  set(pliant_umbrella_target_collision pliant::collision)
+  set(pliant_umbrella_target_io pliant::io)
+  set(pliant_umbrella_target_ompl_bridge pliant::ompl)
+endif()
+foreach(PLIANT_UMBRELLA IN LISTS pliant_umbrella_layers)
+  set(umbrella_source ${CMAKE_CURRENT_BINARY_DIR}/generated/umbrella/${PLIANT_UMBRELLA}_umbrella_test.cc)
+  configure_file(support/umbrella_header_test.cc.in ${umbrella_source} @ONLY)
+  add_library(umbrella_${PLIANT_UMBRELLA}_test OBJECT ${umbrella_source})
+  target_link_libraries(umbrella_${PLIANT_UMBRELLA}_test PRIVATE ${pliant_umbrella_target_${PLIANT_UMBRELLA}})
+  pliant_set_warnings(umbrella_${PLIANT_UMBRELLA}_test)
+endforeach()
+add_test(NAME umbrella_headers_complete
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include "-DLAYERS=${pliant_umbrella_layers}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/support/check_umbrella_headers.cmake)
+set_tests_properties(umbrella_headers_complete PROPERTIES LABELS umbrella)
+
 if(PLIANT_WITH_OMPL)
   set(consumer_args "")
   if(PLIANT_SANITIZE)  # the installed libraries are instrumented: the consumer links the runtimes

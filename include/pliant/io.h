@@ -3,9 +3,13 @@
 /// Umbrella header of the `io` layer (link pliant::io).
 #pragma once
 
+#include <pliant/io/benchmark_config.h>
+#include <pliant/io/benchmark_log.h>
+#include <pliant/io/calibration_samples.h>
 #include <pliant/io/file_error.h>
 #include <pliant/io/grid_file.h>
 #include <pliant/io/ini_file.h>
 #include <pliant/io/mesh_loader.h>
 #include <pliant/io/robot_loader.h>
+#include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>

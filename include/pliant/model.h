@@ -8,5 +8,6 @@
 #include <pliant/model/forward_kinematics.h>
 #include <pliant/model/kinematic_tree.h>
 #include <pliant/model/rigid_body_space.h>
+#include <pliant/model/shape_mesh.h>
 #include <pliant/model/triangle_mesh.h>
 #include <pliant/model/voxelize.h>
