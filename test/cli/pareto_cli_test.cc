@@ -33,7 +33,7 @@ std::filesystem::path FreshDir(const std::string& name) {
   return dir;
 }
 
-GTEST_TEST(ParetoCli, WritesTheTablesThePlotAndOnePicturePerClass) {
+TEST(ParetoCli, WritesTheTablesThePlotAndOnePicturePerClass) {
   const std::filesystem::path dir = FreshDir("pliant_pareto_cli_test_out");
   const CliRun run = RunPliant("pareto " + Scenario("triple_wall.cfg") + " --p 0,0.01,0.02,0.05,0.1,0.9 --out " +
                                dir.string());
@@ -59,7 +59,7 @@ GTEST_TEST(ParetoCli, WritesTheTablesThePlotAndOnePicturePerClass) {
   EXPECT_FALSE(std::filesystem::exists(dir / "pareto.svg.tmp"));
 }
 
-GTEST_TEST(ParetoCli, JsonIsOneObjectWithTheSweep) {
+TEST(ParetoCli, JsonIsOneObjectWithTheSweep) {
   const CliRun run = RunPliant("pareto " + Scenario("triple_wall.cfg") + " --p 0:0.05:0.1 --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);  // fails on anything but one JSON value
@@ -80,7 +80,7 @@ GTEST_TEST(ParetoCli, JsonIsOneObjectWithTheSweep) {
   EXPECT_EQ(j["front_p"].size(), 3u);
 }
 
-GTEST_TEST(ParetoCli, BadArgumentsExitWithOneAndAMessage) {
+TEST(ParetoCli, BadArgumentsExitWithOneAndAMessage) {
   const struct {
     std::string args;
     std::string message;
@@ -111,7 +111,7 @@ void WriteSamples(const std::filesystem::path& file) {
   }
 }
 
-GTEST_TEST(CalibrateCli, JsonGivesTheFactorsAndExcludesTheFreePath) {
+TEST(CalibrateCli, JsonGivesTheFactorsAndExcludesTheFreePath) {
   const std::filesystem::path dir = FreshDir("pliant_calibrate_cli_test");
   std::filesystem::create_directories(dir);
   WriteSamples(dir / "samples.csv");
@@ -130,7 +130,7 @@ GTEST_TEST(CalibrateCli, JsonGivesTheFactorsAndExcludesTheFreePath) {
   EXPECT_NE(table.out.find("factor     50"), std::string::npos) << table.out;
 }
 
-GTEST_TEST(CalibrateCli, BadInputsExitWithOneAndAMessage) {
+TEST(CalibrateCli, BadInputsExitWithOneAndAMessage) {
   const std::filesystem::path dir = FreshDir("pliant_calibrate_cli_bad");
   std::filesystem::create_directories(dir);
   WriteSamples(dir / "samples.csv");

@@ -76,7 +76,7 @@ class PliantBench : public ::testing::Test {
   fs::path config_;
 };
 
-GTEST_TEST_F(PliantBench, LogLoadsIntoPlannerArenaSchema) {
+TEST_F(PliantBench, LogLoadsIntoPlannerArenaSchema) {
   const fs::path log = dir_ / "full.log";
   const Outcome bench = Bench("--out " + log.string());
   ASSERT_EQ(bench.exit_code, 0) << bench.out;
@@ -118,7 +118,7 @@ GTEST_TEST_F(PliantBench, LogLoadsIntoPlannerArenaSchema) {
             (std::vector<std::string>{"Exact solution"}));
 }
 
-GTEST_TEST_F(PliantBench, ShardsTogetherHoldTheFullRunsSeeds) {
+TEST_F(PliantBench, ShardsTogetherHoldTheFullRunsSeeds) {
   const std::string query =
       "SELECT plannerConfigs.name, run_index, seed FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid";
   const auto rows = [&](const std::vector<std::string>& lines) {
@@ -151,7 +151,7 @@ GTEST_TEST_F(PliantBench, ShardsTogetherHoldTheFullRunsSeeds) {
   EXPECT_EQ(Query(dir_ / "merged.db", "SELECT COUNT(*) FROM plannerConfigs"), (std::vector<std::string>{"3"}));
 }
 
-GTEST_TEST_F(PliantBench, AKilledRunIsRecordedNotLost) {
+TEST_F(PliantBench, AKilledRunIsRecordedNotLost) {
   // RRT* always plans for the whole time limit; with no grace its process is killed.
   const fs::path log = dir_ / "killed.log";
   std::ofstream(config_, std::ios::app) << "rrtstar =\n";
@@ -164,7 +164,7 @@ GTEST_TEST_F(PliantBench, AKilledRunIsRecordedNotLost) {
             (std::vector<std::string>{"8|0|" + std::to_string(pliant::io::RunSeed(11, 3, 0))}));
 }
 
-GTEST_TEST_F(PliantBench, BadConfigExitsOneNamingFileLineAndValue) {
+TEST_F(PliantBench, BadConfigExitsOneNamingFileLineAndValue) {
   std::ofstream(config_, std::ios::app) << "trrt.no_such_param = 3\n";
   const Outcome bench = Bench("--out " + (dir_ / "bad.log").string());
   EXPECT_EQ(bench.exit_code, 1) << bench.out;
@@ -175,7 +175,7 @@ GTEST_TEST_F(PliantBench, BadConfigExitsOneNamingFileLineAndValue) {
   EXPECT_NE(shard.out.find("--shard expects I/N with 1 <= I <= N, got '3/2'"), std::string::npos) << shard.out;
 }
 
-GTEST_TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {
+TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {
   // Lines 13-16: an RRT* config with its own p, and one with [benchmark] pliant.p (0.5).
   std::ofstream(config_, std::ios::app)
       << "rrtstar =\nrrtstar.name = RRTstar_p0.1\nrrtstar.pliant.p = 0.1\nrrtstar =\n";
@@ -200,7 +200,7 @@ GTEST_TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {
       << bad.out;
 }
 
-GTEST_TEST_F(PliantBench, OneRunRepeatsAloneWithItsSeed) {
+TEST_F(PliantBench, OneRunRepeatsAloneWithItsSeed) {
   // bench-run without --seed derives the same seed as the benchmark.
   const Outcome run = Shell(std::string(PLIANT_CLI_PATH) + " bench-run " + config_.string() + " --index 2 --run 1");
   ASSERT_EQ(run.exit_code, 0) << run.out;

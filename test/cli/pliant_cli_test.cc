@@ -19,14 +19,14 @@ using pliant::test::RunPliant;
 
 std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
 
-GTEST_TEST(PliantCli, PlanWithoutArgumentsPlansTheDefaultScenario) {
+TEST(PliantCli, PlanWithoutArgumentsPlansTheDefaultScenario) {
   const CliRun run = RunPliant("plan");
   EXPECT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NE(run.out.find("triple_wall"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("solved"), std::string::npos) << run.out;
 }
 
-GTEST_TEST(PliantCli, JsonOutputIsExactlyOneObjectWithTheDocumentedKeys) {
+TEST(PliantCli, JsonOutputIsExactlyOneObjectWithTheDocumentedKeys) {
   const CliRun run = RunPliant("plan " + Scenario("cube_wall.cfg") + " --planner rrtconnect --seed 3 --time 10 --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);  // throws (fails) on anything but one JSON value
@@ -44,7 +44,7 @@ GTEST_TEST(PliantCli, JsonOutputIsExactlyOneObjectWithTheDocumentedKeys) {
   EXPECT_GE(j["states"].get<int>(), 2);
 }
 
-GTEST_TEST(PliantCli, OutWritesCsvSvgAndPly) {
+TEST(PliantCli, OutWritesCsvSvgAndPly) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pliant_cli_test_out";
   std::filesystem::remove_all(dir);
   const CliRun run = RunPliant("plan --seed 2 --out " + dir.string());
@@ -65,7 +65,7 @@ GTEST_TEST(PliantCli, OutWritesCsvSvgAndPly) {
   EXPECT_FALSE(std::filesystem::exists(dir / "scene.svg.tmp"));
 }
 
-GTEST_TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
+TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
   const CliRun run = RunPliant("info " + Scenario("triple_wall.cfg") + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);
@@ -79,7 +79,7 @@ GTEST_TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
 
 // An unmodified OMPL.app problem (mesh world, [benchmark] section, no [pliant.grid]) reads as
 // `plan` reads it: the grid comes from the meshes, no padding, every material rigid.
-GTEST_TEST(PliantCli, InfoReadsUnmodifiedOmplAppProblems) {
+TEST(PliantCli, InfoReadsUnmodifiedOmplAppProblems) {
   const std::filesystem::path easy = std::filesystem::path(PLIANT_SHARED_DATA_DIR) / "omplapp" / "3D" / "Easy.cfg";
   if (!std::filesystem::exists(easy)) GTEST_SKIP() << "OMPL.app data not found at " << easy;
   const CliRun run = RunPliant("info " + easy.string() + " --json");
@@ -93,7 +93,7 @@ GTEST_TEST(PliantCli, InfoReadsUnmodifiedOmplAppProblems) {
   EXPECT_TRUE(j["goal"]["feasible"].get<bool>());
 }
 
-GTEST_TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
+TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
   struct Case {
     std::string args, expected;
   };

@@ -46,7 +46,7 @@ std::string Write(const BenchmarkLog& log) {
   return out.str();
 }
 
-GTEST_TEST(BenchmarkLog, WritesOmplFormatExactly) {
+TEST(BenchmarkLog, WritesOmplFormatExactly) {
   const std::string expected =
       "OMPL version 1.5.2\n"
       "Experiment triple_wall\n"
@@ -91,7 +91,7 @@ GTEST_TEST(BenchmarkLog, WritesOmplFormatExactly) {
   EXPECT_EQ(Write(SmallLog()), expected);
 }
 
-GTEST_TEST(BenchmarkLog, OptionalBlocksAreOmitted) {
+TEST(BenchmarkLog, OptionalBlocksAreOmitted) {
   BenchmarkLog log = SmallLog();
   log.properties.clear();
   log.cpu_info.clear();
@@ -104,7 +104,7 @@ GTEST_TEST(BenchmarkLog, OptionalBlocksAreOmitted) {
   EXPECT_NE(text.find("|>>>\n7 is the random seed\n"), std::string::npos) << text;
 }
 
-GTEST_TEST(BenchmarkLog, StatusEnumMatchesOmpl152) {
+TEST(BenchmarkLog, StatusEnumMatchesOmpl152) {
   const BenchmarkEnum e = PlannerStatusEnum();
   EXPECT_EQ(e.name, "status");
   ASSERT_EQ(e.descriptions.size(), 9u);
@@ -114,7 +114,7 @@ GTEST_TEST(BenchmarkLog, StatusEnumMatchesOmpl152) {
   EXPECT_EQ(e.descriptions[static_cast<int>(RunStatus::kAbort)], "Unknown status");  // 1.5.2's asString
 }
 
-GTEST_TEST(BenchmarkLog, FormatsValues) {
+TEST(BenchmarkLog, FormatsValues) {
   EXPECT_EQ(FormatLogValue(0.1), "0.1");
   EXPECT_EQ(FormatLogValue(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(FormatLogValue(60.0), "60");
@@ -126,7 +126,7 @@ GTEST_TEST(BenchmarkLog, FormatsValues) {
   EXPECT_EQ(FormatLogValue(std::int64_t{2147483647}), "2147483647");
 }
 
-GTEST_TEST(BenchmarkLog, RejectsWhatTheStatisticsScriptMisreads) {
+TEST(BenchmarkLog, RejectsWhatTheStatisticsScriptMisreads) {
   {
     BenchmarkLog log = SmallLog();
     log.planners[0].runs[0]["Time REAL"] = "1";

@@ -108,7 +108,7 @@ TEST_F(GridFileTest, EmptyAndMissingFiles) {
   PLIANT_EXPECT_THROWS_MESSAGE(ReadGridFile(dir_.string()), FileError, "cannot open grid file");
 }
 
-GTEST_TEST(GridFileFixtures, BrokenFilesGiveClearErrors) {
+TEST(GridFileFixtures, BrokenFilesGiveClearErrors) {
   const struct {
     std::string file;
     std::string message;

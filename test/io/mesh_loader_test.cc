@@ -23,7 +23,7 @@ void ExpectBounds(const model::TriangleMesh& mesh, const Eigen::Vector3d& lo, co
   EXPECT_TRUE(b.max().isApprox(hi, tol) || (b.max() - hi).norm() < tol) << b.max().transpose();
 }
 
-GTEST_TEST(LoadTriangleMesh, AsciiStlBox) {
+TEST(LoadTriangleMesh, AsciiStlBox) {
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("box_1x2x3.stl"));
   EXPECT_EQ(m.num_triangles(), 12u);
   EXPECT_EQ(m.num_vertices(), 8u);  // welded from 36 facet corners
@@ -32,7 +32,7 @@ GTEST_TEST(LoadTriangleMesh, AsciiStlBox) {
   EXPECT_NEAR(model::ComputeSurfaceArea(m), 22.0, 1e-9);
 }
 
-GTEST_TEST(LoadTriangleMesh, ObjQuadsAreTriangulated) {
+TEST(LoadTriangleMesh, ObjQuadsAreTriangulated) {
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("box_1x2x3.obj"));
   EXPECT_EQ(m.num_triangles(), 12u);
   EXPECT_EQ(m.num_vertices(), 8u);
@@ -40,14 +40,14 @@ GTEST_TEST(LoadTriangleMesh, ObjQuadsAreTriangulated) {
   EXPECT_NEAR(model::ComputeSignedVolume(m), 6.0, 1e-9);
 }
 
-GTEST_TEST(LoadTriangleMesh, PlyTetrahedron) {
+TEST(LoadTriangleMesh, PlyTetrahedron) {
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("tetrahedron.ply"));
   EXPECT_EQ(m.num_triangles(), 4u);
   EXPECT_EQ(m.num_vertices(), 4u);
   EXPECT_NEAR(model::ComputeSignedVolume(m), 1.0 / 6.0, 1e-9);
 }
 
-GTEST_TEST(LoadTriangleMesh, ScaleForUnitlessFormats) {
+TEST(LoadTriangleMesh, ScaleForUnitlessFormats) {
   MeshLoadOptions options;
   options.scale = 0.001;  // as for an STL written in millimetres
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("box_1x2x3.stl"), options);
@@ -56,7 +56,7 @@ GTEST_TEST(LoadTriangleMesh, ScaleForUnitlessFormats) {
   PLIANT_EXPECT_INVALID_ARGUMENT(LoadTriangleMesh(Mesh("box_1x2x3.stl"), options), "scale");
 }
 
-GTEST_TEST(LoadTriangleMesh, ColladaUnitAndZUpGiveTheFileCoordinatesInMetres) {
+TEST(LoadTriangleMesh, ColladaUnitAndZUpGiveTheFileCoordinatesInMetres) {
   // 100 x 200 x 300 cm, Z_UP: assimp applies the unit and rotates to Y-up; we rotate back.
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("box_cm_zup.dae"));
   EXPECT_EQ(m.num_triangles(), 12u);
@@ -68,7 +68,7 @@ GTEST_TEST(LoadTriangleMesh, ColladaUnitAndZUpGiveTheFileCoordinatesInMetres) {
   ExpectBounds(LoadTriangleMesh(Mesh("box_cm_zup.dae"), as_imported), {0, 0, -2}, {1, 3, 0});
 }
 
-GTEST_TEST(LoadTriangleMesh, ColladaYUpIsTurnedToZUp) {
+TEST(LoadTriangleMesh, ColladaYUpIsTurnedToZUp) {
   // The file's box is 1 (x) by 3 (y, up) by 2 (z); in Z-up, (x, y, z) -> (x, -z, y).
   const model::TriangleMesh m = LoadTriangleMesh(Mesh("box_yup.dae"));
   ExpectBounds(m, {0, -2, 0}, {1, 0, 3});
@@ -78,7 +78,7 @@ GTEST_TEST(LoadTriangleMesh, ColladaYUpIsTurnedToZUp) {
   ExpectBounds(LoadTriangleMesh(Mesh("box_yup.dae"), as_imported), {0, 0, 0}, {1, 3, 2});
 }
 
-GTEST_TEST(LoadMeshParts, NodeTransformsAndNames) {
+TEST(LoadMeshParts, NodeTransformsAndNames) {
   const std::vector<MeshPart> parts = LoadMeshParts(Mesh("two_parts.dae"));
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].name, "left");
@@ -94,7 +94,7 @@ GTEST_TEST(LoadMeshParts, NodeTransformsAndNames) {
   EXPECT_NEAR(model::ComputeSignedVolume(all), 9.0, 1e-6);
 }
 
-GTEST_TEST(LoadTriangleMesh, LimitsAreEnforced) {
+TEST(LoadTriangleMesh, LimitsAreEnforced) {
   MeshLoadOptions options;
   options.max_triangles = 11;
   PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(Mesh("box_1x2x3.stl"), options), FileError,
@@ -108,7 +108,7 @@ GTEST_TEST(LoadTriangleMesh, LimitsAreEnforced) {
                                "above the limit of 100");
 }
 
-GTEST_TEST(LoadTriangleMesh, BadFilesGiveClearErrors) {
+TEST(LoadTriangleMesh, BadFilesGiveClearErrors) {
   const struct {
     std::string file;
     std::string message;
@@ -129,15 +129,10 @@ GTEST_TEST(LoadTriangleMesh, BadFilesGiveClearErrors) {
     PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(c.file), FileError, c.message);
   }
   // A NaN coordinate never reaches the caller: assimp drops the vertex or the loader refuses it.
-  try {
-    const model::TriangleMesh m = LoadTriangleMesh(Broken("nan_vertex.obj"));
-    ADD_FAILURE() << "loaded " << m.num_triangles() << " triangles";
-  } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("nan_vertex.obj: "), std::string::npos) << e.what();
-  }
+  PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(Broken("nan_vertex.obj")), FileError, "nan_vertex.obj: ");
 }
 
-GTEST_TEST(LoadTriangleMesh, FileOfAnotherFormatIsRefused) {
+TEST(LoadTriangleMesh, FileOfAnotherFormatIsRefused) {
   // An OBJ renamed .stl: assimp's STL importer cannot read it and another importer must not.
   const std::string renamed = (std::filesystem::temp_directory_path() / "pliant_obj_named.stl").string();
   std::filesystem::copy_file(Mesh("box_1x2x3.obj"), renamed, std::filesystem::copy_options::overwrite_existing);
@@ -148,7 +143,7 @@ GTEST_TEST(LoadTriangleMesh, FileOfAnotherFormatIsRefused) {
 // Third-party data (PLIANT_SHARED_DATA_DIR); skipped when absent.
 std::string Shared(const std::string& relative) { return std::string(PLIANT_SHARED_DATA_DIR) + "/" + relative; }
 
-GTEST_TEST(LoadTriangleMeshSharedData, OmplAppEasyEnvironment) {
+TEST(LoadTriangleMeshSharedData, OmplAppEasyEnvironment) {
   const std::string file = Shared("omplapp/3D/Easy_env.dae");
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "shared data absent: " << file;
   const model::TriangleMesh m = LoadTriangleMesh(file);
@@ -170,7 +165,7 @@ GTEST_TEST(LoadTriangleMeshSharedData, OmplAppEasyEnvironment) {
               z_up.max().z());
 }
 
-GTEST_TEST(LoadTriangleMeshSharedData, PandaLink0Stl) {
+TEST(LoadTriangleMeshSharedData, PandaLink0Stl) {
   const std::string file = Shared("example-robot-data/robots/panda_description/meshes/collision/link0.stl");
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "shared data absent: " << file;
   const model::TriangleMesh m = LoadTriangleMesh(file);
