@@ -11,5 +11,6 @@
 #include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/model/rigid_body_pose_map.h>
 #include <pliant/model/rigid_body_space.h>
+#include <pliant/model/shape_mesh.h>
 #include <pliant/model/triangle_mesh.h>
 #include <pliant/model/voxelize.h>
