@@ -4,5 +4,5 @@
 #pragma once
 
 #include <pliant/collision/articulated_collision_checker.h>
-#include <pliant/collision/hybrid_checker.h>
+#include <pliant/collision/hybrid_cost_model.h>
 #include <pliant/collision/mesh_collision_checker.h>

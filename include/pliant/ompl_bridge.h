@@ -3,14 +3,11 @@
 /// Umbrella header of the `ompl_bridge` layer: the deformation cost model behind OMPL's seams.
 #pragma once
 
-#include <pliant/ompl_bridge/articulated_objectives.h>
-#include <pliant/ompl_bridge/articulated_validity_checker.h>
 #include <pliant/ompl_bridge/deformation_astar_planner.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
-#include <pliant/ompl_bridge/hybrid_validity_checker.h>
 #include <pliant/ompl_bridge/joint_space.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
 #include <pliant/ompl_bridge/planner_registry.h>

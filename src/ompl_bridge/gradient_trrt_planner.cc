@@ -189,7 +189,7 @@ planning::GradientTrrtParams GradientTrrtPlanner::ResolveParams(const planning::
   try {
     planning::Validate(p);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("GradientTrrtPlanner: ") + e.what());
+    throw ArgumentError(std::string("GradientTrrtPlanner: ") + e.what());
   }
   return p;
 }

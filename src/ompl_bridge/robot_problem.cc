@@ -65,7 +65,7 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
       model::KinematicData data(*problem.tree);
       model::ForwardKinematics(*problem.tree, q, &data);
       if (const std::optional<collision::LinkCollision> c = problem.rigid->FindCollision(data.X_WL))
-        throw std::invalid_argument(
+        throw ArgumentError(
             scenario.source + ": " + names[i] + " is in collision: " + c->link_name + " touches " + c->other_name +
             (c->other == collision::LinkCollision::kEnvironment
                  ? " (exact check of the rigid shapes)"

@@ -7,6 +7,7 @@
 
 #include <ompl/base/goals/GoalState.h>
 
+#include <pliant/core/error.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
@@ -37,7 +38,7 @@ ObjectiveKind ParseObjectiveKind(const std::string& name) {
   if (name == "weighted") return ObjectiveKind::kWeighted;
   if (name == "work") return ObjectiveKind::kWork;
   if (name == "integral") return ObjectiveKind::kIntegral;
-  throw std::invalid_argument("objective must be auto, weighted, work or integral, got '" + name + "'");
+  throw ArgumentError("objective must be auto, weighted, work or integral, got '" + name + "'");
 }
 
 std::string ToString(ObjectiveKind kind) {
@@ -66,7 +67,7 @@ ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const 
     case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, cost);
     case ObjectiveKind::kAuto: break;
   }
-  throw std::invalid_argument("MakeDeformationObjective: resolve ObjectiveKind::kAuto first (ResolveObjective)");
+  throw ArgumentError("MakeDeformationObjective: resolve ObjectiveKind::kAuto first (ResolveObjective)");
 }
 
 DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options) {
@@ -99,10 +100,10 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
   for (const auto& [key, value] : problem.ompl_context) {
     if (!si->params().hasParam(key))
-      throw std::invalid_argument(scenario.source + ": [problem] " + key + " = " + value +
+      throw ArgumentError(scenario.source + ": [problem] " + key + " = " + value +
                                   ": not a parameter of OMPL's SpaceInformation");
     if (!si->params().setParam(key, value))
-      throw std::invalid_argument(scenario.source + ": [problem] " + key + " = " + value + ": OMPL rejected the value");
+      throw ArgumentError(scenario.source + ": [problem] " + key + " = " + value + ": OMPL rejected the value");
   }
   setup->setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, checked));
   si->setMotionValidator(std::make_shared<DeformationMotionValidator>(si, checked));
@@ -111,12 +112,12 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   map.FromPose(problem.start.ToIsometry(), start.get());
   map.FromPose(problem.goal.ToIsometry(), goal.get());
   if (!si->satisfiesBounds(start.get()) || !si->satisfiesBounds(goal.get()))
-    throw std::invalid_argument(scenario.source + ": start or goal lies outside the planning volume");
+    throw ArgumentError(scenario.source + ": start or goal lies outside the planning volume");
   if (!feasible(problem.start.ToIsometry()))
-    throw std::invalid_argument(scenario.source + ": start is infeasible: " +
+    throw ArgumentError(scenario.source + ": start is infeasible: " +
                                 DescribeInfeasible(*model, problem.start.ToIsometry()));
   if (!feasible(problem.goal.ToIsometry()))
-    throw std::invalid_argument(scenario.source + ": goal is infeasible: " +
+    throw ArgumentError(scenario.source + ": goal is infeasible: " +
                                 DescribeInfeasible(*model, problem.goal.ToIsometry()));
   setup->setStartAndGoalStates(start, goal, problem.threshold);
 

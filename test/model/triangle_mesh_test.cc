@@ -14,7 +14,7 @@ namespace {
 using test::BoxTop;
 using test::MakeBoxMesh;
 
-GTEST_TEST(TriangleMesh, BoxMeasures) {
+TEST(TriangleMesh, BoxMeasures) {
   const TriangleMesh box = MakeBoxMesh({0, 0, 0}, {1, 2, 3});
   EXPECT_EQ(box.num_triangles(), 12u);
   EXPECT_EQ(box.num_vertices(), 8u);
@@ -25,14 +25,14 @@ GTEST_TEST(TriangleMesh, BoxMeasures) {
   EXPECT_EQ(b.max(), Eigen::Vector3d(1, 2, 3));
 }
 
-GTEST_TEST(TriangleMesh, VolumeIsIndependentOfTheOriginAndFlipsWithOrientation) {
+TEST(TriangleMesh, VolumeIsIndependentOfTheOriginAndFlipsWithOrientation) {
   TriangleMesh box = MakeBoxMesh({10, -20, 30}, {11, -18, 33});
   EXPECT_NEAR(ComputeSignedVolume(box), 6.0, 1e-9);
   for (auto& t : box.triangles) std::swap(t[1], t[2]);
   EXPECT_NEAR(ComputeSignedVolume(box), -6.0, 1e-9);
 }
 
-GTEST_TEST(TriangleMesh, IcosphereApproachesTheSphere) {
+TEST(TriangleMesh, IcosphereApproachesTheSphere) {
   const TriangleMesh s = test::MakeIcosphere(2.0, 4, {1, 2, 3});
   EXPECT_EQ(s.num_triangles(), 20u * 256u);
   const double v = ComputeSignedVolume(s), sphere = 4.0 / 3.0 * M_PI * 8.0;
@@ -41,7 +41,7 @@ GTEST_TEST(TriangleMesh, IcosphereApproachesTheSphere) {
   EXPECT_NEAR(ComputeSurfaceArea(s), 4.0 * M_PI * 4.0, 0.01 * 4.0 * M_PI * 4.0);
 }
 
-GTEST_TEST(TriangleMesh, MirrorTransformKeepsOutwardOrientation) {
+TEST(TriangleMesh, MirrorTransformKeepsOutwardOrientation) {
   const TriangleMesh box = MakeBoxMesh({0, 0, 0}, {1, 2, 3});
   Eigen::Affine3d mirror = Eigen::Affine3d::Identity();
   mirror.linear() = Eigen::Vector3d(-1, 1, 1).asDiagonal();
@@ -54,7 +54,7 @@ GTEST_TEST(TriangleMesh, MirrorTransformKeepsOutwardOrientation) {
   EXPECT_NEAR(ComputeSignedVolume(TransformMesh(box, scale)), 48.0, 1e-12);
 }
 
-GTEST_TEST(TriangleMesh, AppendShiftsIndices) {
+TEST(TriangleMesh, AppendShiftsIndices) {
   TriangleMesh all = MakeBoxMesh({0, 0, 0}, {1, 1, 1});
   AppendMesh(MakeBoxMesh({2, 0, 0}, {3, 1, 1}), &all);
   EXPECT_EQ(all.num_triangles(), 24u);
@@ -64,13 +64,13 @@ GTEST_TEST(TriangleMesh, AppendShiftsIndices) {
   EXPECT_NO_THROW(ValidateTriangleMesh(all, "two boxes"));
 }
 
-GTEST_TEST(TriangleMesh, OpenBoxHasNoMeaningfulVolumeButAnArea) {
+TEST(TriangleMesh, OpenBoxHasNoMeaningfulVolumeButAnArea) {
   const TriangleMesh open = MakeBoxMesh({0, 0, 0}, {1, 1, 1}, BoxTop::kMissing);
   EXPECT_EQ(open.num_triangles(), 10u);
   EXPECT_NEAR(ComputeSurfaceArea(open), 5.0, 1e-12);
 }
 
-GTEST_TEST(TriangleMesh, ValidationNamesTheBadElement) {
+TEST(TriangleMesh, ValidationNamesTheBadElement) {
   TriangleMesh m = MakeBoxMesh({0, 0, 0}, {1, 1, 1});
   m.triangles[3] = Eigen::Vector3i(0, 1, 8);
   PLIANT_EXPECT_INVALID_ARGUMENT(ValidateTriangleMesh(m, "box"), "box: triangle 3 refers to vertex 8 of 8");
@@ -81,7 +81,7 @@ GTEST_TEST(TriangleMesh, ValidationNamesTheBadElement) {
   PLIANT_EXPECT_INVALID_ARGUMENT(ValidateTriangleMesh(m, "box"), "box: vertex 5 is not finite");
 }
 
-GTEST_TEST(TriangleMesh, EmptyMeshHasEmptyBounds) {
+TEST(TriangleMesh, EmptyMeshHasEmptyBounds) {
   const TriangleMesh empty;
   EXPECT_TRUE(ComputeBounds(empty).isEmpty());
   EXPECT_EQ(ComputeSurfaceArea(empty), 0.0);

@@ -19,7 +19,7 @@ using test::MakeBoxMesh;
 
 const Eigen::Vector3d kHalf(0.5, 0.5, 0.5);
 
-GTEST_TEST(TriangleOverlapsBox, ClassicCases) {
+TEST(TriangleOverlapsBox, ClassicCases) {
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
   // Inside, crossing, far away.
   EXPECT_TRUE(TriangleOverlapsBox({-0.1, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, o, kHalf));
@@ -42,7 +42,7 @@ GTEST_TEST(TriangleOverlapsBox, ClassicCases) {
   EXPECT_TRUE(TriangleOverlapsBox({0.2, 0.2, 0.2}, {0.2, 0.2, 0.2}, {0.2, 0.2, 0.2}, o, kHalf));
 }
 
-GTEST_TEST(BoundingGridGeometry, SnapsToTheWorldLatticeWithAMargin) {
+TEST(BoundingGridGeometry, SnapsToTheWorldLatticeWithAMargin) {
   const grid::GridGeometry g = BoundingGridGeometry(Eigen::AlignedBox3d(Eigen::Vector3d(0.3, -0.3, 1.0),
                                                                         Eigen::Vector3d(0.9, 0.2, 1.0)),
                                                     0.25, 1);
@@ -71,7 +71,7 @@ grid::GridGeometry OffsetBoxGrid() {
   return BoundingGridGeometry(ComputeBounds(OffsetBox()), kRes, 1);
 }
 
-GTEST_TEST(VoxelizeMesh, BoxGivesExactShellAndInterior) {
+TEST(VoxelizeMesh, BoxGivesExactShellAndInterior) {
   const grid::VoxelGrid<MeshCell> cells = VoxelizeMesh(OffsetBox(), OffsetBoxGrid());
   EXPECT_EQ(cells.geometry().dims(), grid::GridIndex(11, 11, 11));
   const MeshCellCounts n = CountMeshCells(cells);
@@ -90,7 +90,7 @@ GTEST_TEST(VoxelizeMesh, BoxGivesExactShellAndInterior) {
   EXPECT_LE(v - n.interior * cell, layer);
 }
 
-GTEST_TEST(VoxelizeMesh, FacesOnCellFacesTouchBothLayers) {
+TEST(VoxelizeMesh, FacesOnCellFacesTouchBothLayers) {
   // Box [0, 2]^3: each face lies on a grid plane and so touches two cell layers.
   const model::TriangleMesh box = MakeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(2.0));
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(box, BoundingGridGeometry(ComputeBounds(box), kRes, 2)));
@@ -98,7 +98,7 @@ GTEST_TEST(VoxelizeMesh, FacesOnCellFacesTouchBothLayers) {
   EXPECT_EQ(n.interior, 6 * 6 * 6);       // cells 1 .. 6
 }
 
-GTEST_TEST(VoxelizeMesh, ResultDoesNotDependOnTheThreadCount) {
+TEST(VoxelizeMesh, ResultDoesNotDependOnTheThreadCount) {
   const model::TriangleMesh sphere = test::MakeIcosphere(1.0, 3, {0.01, 0.02, 0.03});
   const grid::GridGeometry g = BoundingGridGeometry(ComputeBounds(sphere), 0.07, 1);
   const auto serial = VoxelizeMesh(sphere, g);
@@ -109,7 +109,7 @@ GTEST_TEST(VoxelizeMesh, ResultDoesNotDependOnTheThreadCount) {
   }
 }
 
-GTEST_TEST(VoxelizeMesh, SphereVolumeWithinOneVoxelLayer) {
+TEST(VoxelizeMesh, SphereVolumeWithinOneVoxelLayer) {
   const double radius = 1.0, res = 0.05;
   const model::TriangleMesh sphere = test::MakeIcosphere(radius, 4, {0.013, -0.021, 0.008});
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(sphere, BoundingGridGeometry(ComputeBounds(sphere), res, 1)));
@@ -121,7 +121,7 @@ GTEST_TEST(VoxelizeMesh, SphereVolumeWithinOneVoxelLayer) {
   EXPECT_LE(std::abs(n.interior * cell - v_sphere), layer);
 }
 
-GTEST_TEST(VoxelizeMesh, RotatedGridFrame) {
+TEST(VoxelizeMesh, RotatedGridFrame) {
   // The same box in a grid turned 90° about z and shifted: the counts are the same.
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
   X_WG.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -132,20 +132,20 @@ GTEST_TEST(VoxelizeMesh, RotatedGridFrame) {
   EXPECT_EQ(n.interior, 7 * 7 * 7);
 }
 
-GTEST_TEST(VoxelizeMesh, OpenMeshWithALargeHoleKeepsOnlyTheShell) {
+TEST(VoxelizeMesh, OpenMeshWithALargeHoleKeepsOnlyTheShell) {
   // Documented behaviour: a hole wider than a cell lets the outside flood in.
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(OffsetBox(BoxTop::kMissing), OffsetBoxGrid()));
   EXPECT_EQ(n.interior, 0);
   EXPECT_EQ(n.surface, 9 * 9 * 9 - 7 * 7 * 7 - 7 * 7);  // the closed shell minus the top face's own cells
 }
 
-GTEST_TEST(VoxelizeMesh, HoleSmallerThanACellIsSealed) {
+TEST(VoxelizeMesh, HoleSmallerThanACellIsSealed) {
   const auto closed = VoxelizeMesh(OffsetBox(), OffsetBoxGrid());
   const auto holed = VoxelizeMesh(OffsetBox(BoxTop::kHole), OffsetBoxGrid());
   EXPECT_EQ(holed.values(), closed.values());
 }
 
-GTEST_TEST(VoxelizeMesh, ShellOnlyWithoutFill) {
+TEST(VoxelizeMesh, ShellOnlyWithoutFill) {
   VoxelizeParams p;
   p.fill_interior = false;
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(OffsetBox(), OffsetBoxGrid(), p));
@@ -153,7 +153,7 @@ GTEST_TEST(VoxelizeMesh, ShellOnlyWithoutFill) {
   EXPECT_EQ(n.surface, 9 * 9 * 9 - 7 * 7 * 7);
 }
 
-GTEST_TEST(VoxelizeMesh, MeshPartlyOutsideTheGridIsClipped) {
+TEST(VoxelizeMesh, MeshPartlyOutsideTheGridIsClipped) {
   const grid::GridGeometry small(Eigen::Isometry3d::Identity(), kRes, grid::GridIndex(4, 4, 4));
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(OffsetBox(), small));
   // Cells 0..3 of the 0..8 box: the faces at lattice 0 are in the grid, the others are not.
@@ -161,7 +161,7 @@ GTEST_TEST(VoxelizeMesh, MeshPartlyOutsideTheGridIsClipped) {
   EXPECT_EQ(n.interior, 0);  // the border flood reaches the clipped inside (documented)
 }
 
-GTEST_TEST(VoxelizeMesh, RejectsBadInput) {
+TEST(VoxelizeMesh, RejectsBadInput) {
   model::TriangleMesh bad = OffsetBox();
   bad.triangles[0] = Eigen::Vector3i(0, 1, 99);
   PLIANT_EXPECT_INVALID_ARGUMENT(VoxelizeMesh(bad, OffsetBoxGrid()), "triangle 0 refers to vertex 99");
@@ -176,7 +176,7 @@ GTEST_TEST(VoxelizeMesh, RejectsBadInput) {
   PLIANT_EXPECT_INVALID_ARGUMENT(VoxelizeMesh(OffsetBox(), OffsetBoxGrid(), p), "num_threads");
 }
 
-GTEST_TEST(RasterizeMesh, WritesTheMaterialAndPads) {
+TEST(RasterizeMesh, WritesTheMaterialAndPads) {
   const DeformationVoxel wall{0.0f, 1.0f, 3u};
   grid::VoxelGrid<DeformationVoxel> env(BoundingGridGeometry(ComputeBounds(OffsetBox()), kRes, 2),
                                         DeformationVoxel::Empty());
@@ -199,7 +199,7 @@ GTEST_TEST(RasterizeMesh, WritesTheMaterialAndPads) {
   PLIANT_EXPECT_INVALID_ARGUMENT(RasterizeMesh(OffsetBox(), wall, p, &env), "padding");
 }
 
-GTEST_TEST(SampleMeshBody, MatchesTheShapeSamplerOnTheSameLattice) {
+TEST(SampleMeshBody, MatchesTheShapeSamplerOnTheSameLattice) {
   const DeformationVoxel body{0.0f, 1.0f, 0u};
   const deform::PointBody from_mesh =
       SampleMeshBody(MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5)), kRes, body);
@@ -217,7 +217,7 @@ GTEST_TEST(SampleMeshBody, MatchesTheShapeSamplerOnTheSameLattice) {
   EXPECT_EQ(from_mesh.material(0), body);
 }
 
-GTEST_TEST(SampleMeshBody, ShellOnlyAndErrors) {
+TEST(SampleMeshBody, ShellOnlyAndErrors) {
   MeshBodySamplingParams p;
   p.fill_interior = false;
   const model::TriangleMesh cube = MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5));

@@ -19,7 +19,7 @@ namespace ob = ompl::base;
 using testing::MakeProblem;
 using testing::SetPosition;
 
-GTEST_TEST(DeformationMotionValidator, ThinRigidWallBetweenValidStatesIsRejected) {
+TEST(DeformationMotionValidator, ThinRigidWallBetweenValidStatesIsRejected) {
   const test::TestScene scene = testing::ThinWallScene();
   const auto p = MakeProblem(scene, RigidBodySpace::kTranslation3);
   ASSERT_TRUE(p->si->isValid(p->start));
@@ -39,7 +39,7 @@ GTEST_TEST(DeformationMotionValidator, ThinRigidWallBetweenValidStatesIsRejected
   EXPECT_FALSE(ours.checkMotion(p->start, p->goal));
 }
 
-GTEST_TEST(DeformationMotionValidator, CountsValidAndInvalidMotions) {
+TEST(DeformationMotionValidator, CountsValidAndInvalidMotions) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   const DeformationMotionValidator validator(p->si, p->model, *p->map);
   ob::ScopedState<> mid(p->si);
@@ -52,7 +52,7 @@ GTEST_TEST(DeformationMotionValidator, CountsValidAndInvalidMotions) {
   EXPECT_DOUBLE_EQ(validator.getValidMotionFraction(), 2.0 / 3.0);
 }
 
-GTEST_TEST(DeformationMotionValidator, LastValidStopsJustBeforeTheWall) {
+TEST(DeformationMotionValidator, LastValidStopsJustBeforeTheWall) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   const DeformationMotionValidator validator(p->si, p->model, *p->map);
   ob::ScopedState<> last(p->si);
@@ -80,7 +80,7 @@ GTEST_TEST(DeformationMotionValidator, LastValidStopsJustBeforeTheWall) {
   EXPECT_EQ(validator.getInvalidMotionCount(), 2u);
 }
 
-GTEST_TEST(DeformationMotionValidator, CountersAreExactUnderConcurrentCalls) {
+TEST(DeformationMotionValidator, CountersAreExactUnderConcurrentCalls) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   const DeformationMotionValidator validator(p->si, p->model, *p->map);
   ob::ScopedState<> mid(p->si);

@@ -122,7 +122,7 @@ TEST_F(ObjectivesTest, InfeasibleIsInfiniteForEveryObjective) {
   }
 }
 
-GTEST_TEST(Objectives, RejectNullInputs) {
+TEST(Objectives, RejectNullInputs) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   EXPECT_THROW(DeformationIntegralObjective(p->si, nullptr, *p->map), std::invalid_argument);
   EXPECT_THROW(DeformationWorkObjective(nullptr, p->model, *p->map), std::invalid_argument);

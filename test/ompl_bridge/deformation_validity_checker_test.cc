@@ -20,7 +20,7 @@ void SetCell(const testing::Problem& p, const Eigen::Vector3d& cell, ob::State* 
   p.map->FromPose(Eigen::Isometry3d(Eigen::Translation3d(cell * kCell)), s);
 }
 
-GTEST_TEST(DeformationValidityChecker, RigidWallsAreInvalidSoftWallsValid) {
+TEST(DeformationValidityChecker, RigidWallsAreInvalidSoftWallsValid) {
   const auto rigid = MakeProblem(test::TripleWall(0), RigidBodySpace::kTranslation3);
   const auto soft = MakeProblem(test::TripleWall(1), RigidBodySpace::kTranslation3);
   for (const auto* p : {rigid.get(), soft.get()}) {
@@ -36,7 +36,7 @@ GTEST_TEST(DeformationValidityChecker, RigidWallsAreInvalidSoftWallsValid) {
   EXPECT_TRUE(rigid->si->isValid(in_wall.get()));
 }
 
-GTEST_TEST(DeformationValidityChecker, OutsideStateBoundsIsInvalid) {
+TEST(DeformationValidityChecker, OutsideStateBoundsIsInvalid) {
   const auto p = MakeProblem(test::TripleWall(1), RigidBodySpace::kTranslation3);
   ob::ScopedState<> s(p->si);
   SetCell(*p, {24.5, 6.5, 24.5}, s.get());
@@ -49,7 +49,7 @@ GTEST_TEST(DeformationValidityChecker, OutsideStateBoundsIsInvalid) {
   EXPECT_FALSE(p->si->isValid(s.get()));
 }
 
-GTEST_TEST(DeformationValidityChecker, ClearanceSignAndOverloads) {
+TEST(DeformationValidityChecker, ClearanceSignAndOverloads) {
   const auto p = MakeProblem(test::TripleWall(1), RigidBodySpace::kTranslation3);
   const auto checker = std::static_pointer_cast<DeformationValidityChecker>(p->si->getStateValidityChecker());
   EXPECT_EQ(checker->getSpecs().clearanceComputationType, ob::StateValidityCheckerSpecs::APPROXIMATE);
@@ -64,7 +64,7 @@ GTEST_TEST(DeformationValidityChecker, ClearanceSignAndOverloads) {
   EXPECT_DOUBLE_EQ(dist, p->model->Clearance(p->map->ToPose(s.get())));
 }
 
-GTEST_TEST(DeformationValidityChecker, RejectsNullModelAndWrongSpace) {
+TEST(DeformationValidityChecker, RejectsNullModelAndWrongSpace) {
   const auto p = MakeProblem(test::TripleWall(1), RigidBodySpace::kTranslation3);
   EXPECT_THROW(DeformationValidityChecker(p->si, nullptr, *p->map), std::invalid_argument);
   EXPECT_THROW(DeformationValidityChecker(p->si, p->model, RigidBodyStateMap(RigidBodySpace::kSE3)),

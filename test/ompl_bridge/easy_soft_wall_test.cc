@@ -149,7 +149,7 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-GTEST_TEST(EasySoftWall, SweepConfigHasTheVariantsSceneAndOnePPerPlannerConfig) {
+TEST(EasySoftWall, SweepConfigHasTheVariantsSceneAndOnePPerPlannerConfig) {
   EXPECT_EQ(SceneSections(kSweep), SceneSections(kVariant));
   // Read without loading meshes: the p of every planner config, in file order.
   const io::BenchmarkConfig config = io::LoadBenchmarkConfig(kSweep, {"pliant.mesh:data_dir=" + kMeshes});
@@ -165,7 +165,7 @@ GTEST_TEST(EasySoftWall, SweepConfigHasTheVariantsSceneAndOnePPerPlannerConfig) 
   EXPECT_EQ(p, expected);
 }
 
-GTEST_TEST(EasySoftWall, LowerPTradesDeformationForLength) {
+TEST(EasySoftWall, LowerPTradesDeformationForLength) {
   if (!fs::exists(fs::path(kMeshes) / "Easy_env.dae"))
     GTEST_SKIP() << "OMPL.app meshes not found at " << kMeshes << " (set PLIANT_SHARED_DATA_DIR)";
   ompl::RNG::setSeed(1);  // one process seed: the runs below take consecutive seeds from it

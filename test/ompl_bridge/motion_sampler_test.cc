@@ -20,7 +20,7 @@ namespace ob = ompl::base;
 using testing::MakeProblem;
 using testing::SetPosition;
 
-GTEST_TEST(MotionSampler, TranslationStepCount) {
+TEST(MotionSampler, TranslationStepCount) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   const MotionSampler sampler(p->si.get(), p->cost());
   EXPECT_DOUBLE_EQ(sampler.resolution(), 0.01);
@@ -39,7 +39,7 @@ GTEST_TEST(MotionSampler, TranslationStepCount) {
   EXPECT_NEAR(poses[1].translation().y(), 0.015 + 0.065 / 7, 1e-15);
 }
 
-GTEST_TEST(MotionSampler, VisitsEndpointsThemselvesAndStopsEarly) {
+TEST(MotionSampler, VisitsEndpointsThemselvesAndStopsEarly) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   const MotionSampler sampler(p->si.get(), p->cost());
   ob::ScopedState<> a(p->si), b(p->si);
@@ -66,7 +66,7 @@ GTEST_TEST(MotionSampler, VisitsEndpointsThemselvesAndStopsEarly) {
   EXPECT_EQ(calls, 3);
 }
 
-GTEST_TEST(MotionSampler, NoBodyPointMovesMoreThanOneStepInSE3) {
+TEST(MotionSampler, NoBodyPointMovesMoreThanOneStepInSE3) {
   const test::TestScene scene = test::CubeWall(false);
   const auto p = MakeProblem(scene, RigidBodySpace::kSE3);
   const MotionSampler sampler(p->si.get(), p->cost());
@@ -92,7 +92,7 @@ GTEST_TEST(MotionSampler, NoBodyPointMovesMoreThanOneStepInSE3) {
   }
 }
 
-GTEST_TEST(MotionSampler, RejectsBadInputs) {
+TEST(MotionSampler, RejectsBadInputs) {
   const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
   EXPECT_THROW(MotionSampler(nullptr, p->cost()), std::invalid_argument);
   EXPECT_THROW(MotionSampler(p->si.get(), p->cost(), -0.1), std::invalid_argument);

@@ -19,7 +19,7 @@ namespace ob = ompl::base;
 
 const Eigen::AlignedBox3d kBox(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 2, 3));
 
-GTEST_TEST(RigidBodySpace, NamesRoundTrip) {
+TEST(RigidBodySpace, NamesRoundTrip) {
   for (RigidBodySpace s : {RigidBodySpace::kTranslation3, RigidBodySpace::kSE2, RigidBodySpace::kSE3}) {
     EXPECT_EQ(ParseRigidBodySpace(ToString(s)), s);
   }
@@ -34,7 +34,7 @@ GTEST_TEST(RigidBodySpace, NamesRoundTrip) {
   }
 }
 
-GTEST_TEST(RigidBodySpace, MakeSpacesWithBounds) {
+TEST(RigidBodySpace, MakeSpacesWithBounds) {
   const auto r3 = MakeRigidBodyStateSpace(RigidBodySpace::kTranslation3, kBox);
   EXPECT_EQ(r3->getDimension(), 3u);
   EXPECT_DOUBLE_EQ(r3->as<ob::RealVectorStateSpace>()->getBounds().high[2], 3.0);
@@ -45,7 +45,7 @@ GTEST_TEST(RigidBodySpace, MakeSpacesWithBounds) {
   EXPECT_EQ(se3->as<ob::SE3StateSpace>()->getBounds().low.size(), 3u);
 }
 
-GTEST_TEST(RigidBodySpace, RejectsBadBounds) {
+TEST(RigidBodySpace, RejectsBadBounds) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_THROW(MakeRigidBodyStateSpace(RigidBodySpace::kSE3, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0),
@@ -68,7 +68,7 @@ GTEST_TEST(RigidBodySpace, RejectsBadBounds) {
   }
 }
 
-GTEST_TEST(RigidBodyStateMap, Translation3UsesFixedOrientation) {
+TEST(RigidBodyStateMap, Translation3UsesFixedOrientation) {
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
   const RigidBodyStateMap map(RigidBodySpace::kTranslation3, 0.0, Eigen::Quaterniond(2.0 * q.coeffs()));
   ob::ScopedState<> s(MakeRigidBodyStateSpace(RigidBodySpace::kTranslation3, kBox));
@@ -88,7 +88,7 @@ double Angle(const RigidBodyStateMap& map, const ob::State* a, const ob::State* 
   return map.pose_map().RotationAngle(map.ToConfiguration(a), map.ToConfiguration(b));
 }
 
-GTEST_TEST(RigidBodyStateMap, SE2PoseIsPlanarAtPlaneHeight) {
+TEST(RigidBodyStateMap, SE2PoseIsPlanarAtPlaneHeight) {
   const RigidBodyStateMap map(RigidBodySpace::kSE2, 0.25);
   ob::ScopedState<ob::SE2StateSpace> s(MakeRigidBodyStateSpace(RigidBodySpace::kSE2, kBox));
   s->setXY(0.5, 1.5);
@@ -106,7 +106,7 @@ GTEST_TEST(RigidBodyStateMap, SE2PoseIsPlanarAtPlaneHeight) {
   EXPECT_NEAR(Angle(map, s.get(), t.get()), 2.0 * 3.14159265358979323846 - 6.0, 1e-12);
 }
 
-GTEST_TEST(RigidBodyStateMap, SE3RoundTripAndRotationAngle) {
+TEST(RigidBodyStateMap, SE3RoundTripAndRotationAngle) {
   const RigidBodyStateMap map(RigidBodySpace::kSE3);
   const auto space = MakeRigidBodyStateSpace(RigidBodySpace::kSE3, kBox);
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -128,7 +128,7 @@ GTEST_TEST(RigidBodyStateMap, SE3RoundTripAndRotationAngle) {
   EXPECT_FALSE(map.ToPose(b.get()).matrix().allFinite());
 }
 
-GTEST_TEST(RigidBodyStateMap, ValidatesInputsAndSpaces) {
+TEST(RigidBodyStateMap, ValidatesInputsAndSpaces) {
   EXPECT_THROW(RigidBodyStateMap(RigidBodySpace::kSE2, std::nan("")), std::invalid_argument);
   EXPECT_THROW(RigidBodyStateMap(RigidBodySpace::kTranslation3, 0.0, Eigen::Quaterniond(0, 0, 0, 0)),
                std::invalid_argument);

@@ -52,7 +52,7 @@ double StraightDeformation(const testing::Problem& p) {
   return testing::DensePathCost(p, straight, PathCostVariant::kSweptOnce).cost;
 }
 
-GTEST_TEST(CubeWallRoute, StraightMotionThroughHoleAIsValidOnlyForTheSoftCube) {
+TEST(CubeWallRoute, StraightMotionThroughHoleAIsValidOnlyForTheSoftCube) {
   const auto soft = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto rigid = MakeProblem(test::CubeWall(true), RigidBodySpace::kSE3);
   EXPECT_TRUE(soft->si->checkMotion(soft->start, soft->goal));
@@ -61,7 +61,7 @@ GTEST_TEST(CubeWallRoute, StraightMotionThroughHoleAIsValidOnlyForTheSoftCube) {
   EXPECT_GT(StraightDeformation(*soft), 30.0);
 }
 
-GTEST_TEST(CubeWallRoute, RigidCubeTakesHoleB) {
+TEST(CubeWallRoute, RigidCubeTakesHoleB) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(true), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
@@ -74,7 +74,7 @@ GTEST_TEST(CubeWallRoute, RigidCubeTakesHoleB) {
   EXPECT_EQ(d, 0.0);  // a rigid cube can only touch empty space
 }
 
-GTEST_TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
+TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
@@ -85,7 +85,7 @@ GTEST_TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
   EXPECT_GT(d, 0.0);
 }
 
-GTEST_TEST(CubeWallRoute, SoftCubeWithWeightedHighPAvoidsDeformation) {
+TEST(CubeWallRoute, SoftCubeWithWeightedHighPAvoidsDeformation) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto objective =
@@ -98,7 +98,7 @@ GTEST_TEST(CubeWallRoute, SoftCubeWithWeightedHighPAvoidsDeformation) {
   EXPECT_LT(d, StraightDeformation(*p));  // only grazes B's rim, never squeezes through A
 }
 
-GTEST_TEST(CubeWallRoute, SoftCubeWithColdTrrtAvoidsDeformation) {
+TEST(CubeWallRoute, SoftCubeWithColdTrrtAvoidsDeformation) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto objective = std::make_shared<DeformationWorkObjective>(p->si, p->model, *p->map);
@@ -130,14 +130,14 @@ double PlanTripleWall(int option, double p_weight, double* length) {
   return d;
 }
 
-GTEST_TEST(TripleWallRoute, RigidWallsForceAZeroCostDetour) {
+TEST(TripleWallRoute, RigidWallsForceAZeroCostDetour) {
   ASSERT_TRUE(kSeeded);
   double length = 0.0;
   EXPECT_EQ(PlanTripleWall(0, 0.0, &length), 0.0);
   EXPECT_GE(length, kZeroCostLengthBound);
 }
 
-GTEST_TEST(TripleWallRoute, SoftWallsLengthOnlyCutsThroughAndHighPGoesAround) {
+TEST(TripleWallRoute, SoftWallsLengthOnlyCutsThroughAndHighPGoesAround) {
   ASSERT_TRUE(kSeeded);
   double short_length = 0.0, around_length = 0.0;
   const double cut = PlanTripleWall(1, 0.0, &short_length);

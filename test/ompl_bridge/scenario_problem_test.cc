@@ -18,7 +18,7 @@ namespace og = ompl::geometric;
 
 std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
 
-GTEST_TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
+TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
   for (const char* name : {"auto", "weighted", "work", "integral"}) EXPECT_EQ(ToString(ParseObjectiveKind(name)), name);
   PLIANT_EXPECT_INVALID_ARGUMENT(ParseObjectiveKind("best"), "best");
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "trrt"), ObjectiveKind::kWork);
@@ -27,7 +27,7 @@ GTEST_TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kIntegral, "trrt"), ObjectiveKind::kIntegral);
 }
 
-GTEST_TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
+TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
   ompl::RNG::setSeed(5);
   for (const char* file : {"triple_wall.cfg", "multi_cost.cfg", "cube_wall.cfg"}) {
     SCOPED_TRACE(file);
@@ -53,7 +53,7 @@ GTEST_TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
   }
 }
 
-GTEST_TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCellOnce) {
+TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCellOnce) {
   // Straight from start to goal through the soft walls of the triple wall (option 1): the
   // per-state variant charges the puck every sample it sits in a wall; swept-once charges the
   // 6-cell-thick walls' cells once each, so it is strictly smaller.
@@ -67,7 +67,7 @@ GTEST_TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsCharges
   EXPECT_LT(report.deformation_cost, report.deformation_cost_per_state);
 }
 
-GTEST_TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
+TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   // The triple wall's start, moved into a rigid wall (option 0).
   const io::Scenario rigid = io::LoadScenario(
       Scenario("triple_wall.cfg"),

@@ -79,16 +79,16 @@ const Case kRrtStar{"rrtstar", Objective::kIntegral, {}, 300};
 const Case kPrmStar{"prmstar", Objective::kIntegral, {}, 1000};
 const Case kRrtConnect{"rrtconnect", Objective::kNone, {}, 0};
 
-GTEST_TEST(StockPlanners, TrrtTripleWall) { SolveScene(Scene::kTripleWall, kTrrt); }
-GTEST_TEST(StockPlanners, TrrtCubeWall) { SolveScene(Scene::kCubeWall, kTrrtSE3); }
-GTEST_TEST(StockPlanners, BiTrrtTripleWall) { SolveScene(Scene::kTripleWall, kBiTrrt); }
-GTEST_TEST(StockPlanners, BiTrrtCubeWall) { SolveScene(Scene::kCubeWall, kBiTrrt); }
-GTEST_TEST(StockPlanners, RrtStarTripleWall) { SolveScene(Scene::kTripleWall, kRrtStar); }
-GTEST_TEST(StockPlanners, RrtStarCubeWall) { SolveScene(Scene::kCubeWall, kRrtStar); }
-GTEST_TEST(StockPlanners, PrmStarTripleWall) { SolveScene(Scene::kTripleWall, kPrmStar); }
-GTEST_TEST(StockPlanners, PrmStarCubeWall) { SolveScene(Scene::kCubeWall, kPrmStar); }
-GTEST_TEST(StockPlanners, RrtConnectTripleWall) { SolveScene(Scene::kTripleWall, kRrtConnect); }
-GTEST_TEST(StockPlanners, RrtConnectCubeWall) { SolveScene(Scene::kCubeWall, kRrtConnect); }
+TEST(StockPlanners, TrrtTripleWall) { SolveScene(Scene::kTripleWall, kTrrt); }
+TEST(StockPlanners, TrrtCubeWall) { SolveScene(Scene::kCubeWall, kTrrtSE3); }
+TEST(StockPlanners, BiTrrtTripleWall) { SolveScene(Scene::kTripleWall, kBiTrrt); }
+TEST(StockPlanners, BiTrrtCubeWall) { SolveScene(Scene::kCubeWall, kBiTrrt); }
+TEST(StockPlanners, RrtStarTripleWall) { SolveScene(Scene::kTripleWall, kRrtStar); }
+TEST(StockPlanners, RrtStarCubeWall) { SolveScene(Scene::kCubeWall, kRrtStar); }
+TEST(StockPlanners, PrmStarTripleWall) { SolveScene(Scene::kTripleWall, kPrmStar); }
+TEST(StockPlanners, PrmStarCubeWall) { SolveScene(Scene::kCubeWall, kPrmStar); }
+TEST(StockPlanners, RrtConnectTripleWall) { SolveScene(Scene::kTripleWall, kRrtConnect); }
+TEST(StockPlanners, RrtConnectCubeWall) { SolveScene(Scene::kCubeWall, kRrtConnect); }
 
 }  // namespace
 }  // namespace pliant::ompl_bridge

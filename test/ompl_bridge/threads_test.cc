@@ -36,7 +36,7 @@ struct Answers {
   }
 };
 
-GTEST_TEST(Threads, ConcurrentQueriesMatchSingleThreadedAnswers) {
+TEST(Threads, ConcurrentQueriesMatchSingleThreadedAnswers) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const std::vector<ob::OptimizationObjectivePtr> objectives = {
@@ -109,7 +109,7 @@ void ExpectMultiThreadedSolve(test::TestScene scene, RigidBodySpace kind, const 
   EXPECT_GT(mv.getValidMotionCount(), 0u);
 }
 
-GTEST_TEST(Threads, ParallelRrtPathsAreValid) {
+TEST(Threads, ParallelRrtPathsAreValid) {
   ExpectMultiThreadedSolve(test::TripleWall(0), RigidBodySpace::kTranslation3, "prrt", {{"thread_count", "2"}}, false,
                            testing::TimeCap(8.0), "triple_wall(0) prrt 2 threads");
   // pRRT stops at its first solution (~1.5 s here); the generous limit keeps the test stable
@@ -118,7 +118,7 @@ GTEST_TEST(Threads, ParallelRrtPathsAreValid) {
                            testing::TimeCap(30.0), "cube_wall(rigid) prrt 2 threads");
 }
 
-GTEST_TEST(Threads, CForestWithTheIntegralObjectiveFindsAValidPath) {
+TEST(Threads, CForestWithTheIntegralObjectiveFindsAValidPath) {
   ExpectMultiThreadedSolve(test::TripleWall(1), RigidBodySpace::kTranslation3, "cforest", {{"num_threads", "2"}}, true,
                            ob::timedPlannerTerminationCondition(3.0), "triple_wall(1) cforest 2 threads integral");
 }

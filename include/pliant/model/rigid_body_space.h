@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <pliant/core/error.h>
+
 namespace pliant::model {
 
 /// Configuration space of a rigid body.
@@ -36,7 +38,7 @@ inline RigidBodySpace ParseRigidBodySpace(const std::string& name) {
   if (s == "r3") return RigidBodySpace::kTranslation3;
   if (s == "se2") return RigidBodySpace::kSE2;
   if (s == "se3") return RigidBodySpace::kSE3;
-  throw std::invalid_argument("unknown state space '" + name + "' (known: r3, se2, se3)");
+  throw ArgumentError("unknown state space '" + name + "' (known: r3, se2, se3)");
 }
 
 }  // namespace pliant::model
