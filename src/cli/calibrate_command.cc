@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // `pliant calibrate`: the scale between computed deformation cost and measured deformation
-// (deform::Calibrate; research notes §1.9) from a samples CSV.
+// (deform::Calibrate; thesis §3.3.5) from a samples CSV.
 #include <cstdio>
 #include <iostream>
 

@@ -83,7 +83,7 @@ struct ParetoOptions {
   bool json = false;                 ///< One JSON object on stdout.
 };
 
-/// Options of `pliant calibrate` (research notes §1.9).
+/// Options of `pliant calibrate` (thesis §3.3.5).
 struct CalibrateOptions {
   std::string samples;               ///< Samples CSV (docs/file_formats.md).
   std::vector<std::string> paths;    ///< Paths whose factors form the final factor; empty: all usable.

@@ -2,8 +2,8 @@
 /// @file
 /// Calibration of computed deformation costs against measured deformation (paired samples).
 ///
-/// Phillips-Grafflin 2017 (WPI PhD thesis), chapter 3 / ICRA 2014 physical experiment (research
-/// notes §1.9): planned paths are executed several times while the deformation is measured at
+/// Phillips-Grafflin 2017 (WPI PhD thesis), §3.3.5 / the ICRA 2014 physical experiment: planned
+/// paths are executed several times while the deformation is measured at
 /// every state (e.g. changed pixels); the scale between computed cost and measurement is
 ///
 /// - the thesis factor: for each state where both the computed cost c and the measurement m'
