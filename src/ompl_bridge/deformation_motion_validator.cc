@@ -7,18 +7,15 @@
 
 #include <pliant/core/error.h>
 
+#include "checked_space_information.h"
+
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
-namespace {
-const ob::SpaceInformation* Checked(const ob::SpaceInformationPtr& si) {
-  PLIANT_THROW_UNLESS(si != nullptr, "DeformationMotionValidator: space information is null");
-  return si.get();
-}
-}  // namespace
-
 DeformationMotionValidator::DeformationMotionValidator(const ob::SpaceInformationPtr& si, StateCostModel cost,
                                                        double resolution)
-    : SubStateMotionValidator(si, MotionSampler(Checked(si), std::move(cost), resolution)) {}
+    : SubStateMotionValidator(
+          si, MotionSampler(internal::CheckedSpaceInformation(si, "DeformationMotionValidator").get(), std::move(cost),
+                            resolution)) {}
 
 }  // namespace pliant::ompl_bridge

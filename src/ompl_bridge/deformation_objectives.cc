@@ -13,23 +13,17 @@
 #include <pliant/core/error.h>
 #include <pliant/ompl_bridge/internal/sub_state_costs.h>
 
+#include "checked_space_information.h"
+
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
-
-namespace {
-
-const ob::SpaceInformation* Checked(const ob::SpaceInformationPtr& si, const char* who) {
-  PLIANT_THROW_UNLESS(si != nullptr, who << ": space information is null");
-  return si.get();
-}
-
-}  // namespace
 
 // ----------------------------------------------------------------------------------------------
 DeformationIntegralObjective::DeformationIntegralObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
                                                            double resolution)
     : StateCostIntegralObjective(si, /*enableMotionCostInterpolation=*/true),
-      sampler_(Checked(si, "DeformationIntegralObjective"), std::move(cost), resolution) {
+      sampler_(internal::CheckedSpaceInformation(si, "DeformationIntegralObjective").get(), std::move(cost),
+               resolution) {
   description_ = "Deformation Integral";
 }
 
@@ -47,7 +41,8 @@ ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob:
 DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
                                                    double path_length_weight, double resolution)
     : MechanicalWorkOptimizationObjective(si, path_length_weight),
-      sampler_(Checked(si, "DeformationWorkObjective"), std::move(cost), resolution) {
+      sampler_(internal::CheckedSpaceInformation(si, "DeformationWorkObjective").get(), std::move(cost),
+               resolution) {
   PLIANT_THROW_UNLESS(std::isfinite(path_length_weight) && path_length_weight >= 0.0,
                       "DeformationWorkObjective: path_length_weight must be finite and >= 0, got "
                           << path_length_weight);
@@ -70,7 +65,8 @@ WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInform
                                                            double p, deform::PathCostVariant variant,
                                                            double resolution)
     : OptimizationObjective(si),
-      sampler_(Checked(si, "WeightedDeformationObjective"), std::move(cost), resolution),
+      sampler_(internal::CheckedSpaceInformation(si, "WeightedDeformationObjective").get(), std::move(cost),
+               resolution),
       p_(p),
       variant_(variant) {
   PLIANT_THROW_UNLESS(p >= 0.0 && p <= 1.0, "WeightedDeformationObjective: p must be in [0, 1], got " << p);

@@ -9,18 +9,13 @@
 
 #include <pliant/core/error.h>
 
+#include "checked_space_information.h"
+
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
-namespace {
-const ob::SpaceInformationPtr& Checked(const ob::SpaceInformationPtr& si) {
-  PLIANT_THROW_UNLESS(si != nullptr, "DeformationValidityChecker: space information is null");
-  return si;
-}
-}  // namespace
-
 DeformationValidityChecker::DeformationValidityChecker(const ob::SpaceInformationPtr& si, StateCostModel cost)
-    : StateValidityChecker(Checked(si)), cost_(std::move(cost)) {
+    : StateValidityChecker(internal::CheckedSpaceInformation(si, "DeformationValidityChecker")), cost_(std::move(cost)) {
   cost_.map().CheckCompatible(*si->getStateSpace());
   specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::APPROXIMATE;
 }
