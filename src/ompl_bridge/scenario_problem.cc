@@ -8,6 +8,7 @@
 #include <ompl/base/goals/GoalState.h>
 
 #include <pliant/core/error.h>
+#include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
@@ -84,7 +85,7 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
     model = std::make_shared<const deform::DeformationCostModel>(io::BuildMeshEnvironment(scenario, meshes, false),
                                                                  io::BuildBody(scenario), params);
     hybrid = std::make_shared<const collision::HybridCostModel>(
-        StateCostModel(model, map).model_ptr(),
+        std::make_shared<const model::RigidBodyCostModel>(model, map.pose_map()),
         std::make_shared<const collision::MeshCollisionChecker>(meshes.robot_B, meshes.rigid_world_W));
   } else {
     model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
