@@ -8,7 +8,7 @@ option(PLIANT_BUILD_EXAMPLES "Build the examples" ${PLIANT_IS_TOP_LEVEL})
 option(PLIANT_WITH_OMPL "Build pliant::ompl, pliant::io and the pliant tool" ON)
 option(PLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLIANT_BUILD_FUZZERS "Build libFuzzer targets for our file readers (clang; implies ASan+UBSan)" OFF)
-option(PLIANT_UNITY_LIBRARIES "Unity-build pliant_io, pliant_ompl and the pliant tool (scripts/sanitize.sh)" OFF)
+option(PLIANT_UNITY_LIBRARIES "Unity-build pliant_io, pliant_ompl, pliant_app and the pliant tool (scripts/sanitize.sh)" OFF)
 set(PLIANT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party data (OMPL.app problems, robot URDFs) used by optional tests; they skip when absent")
 
@@ -99,10 +99,11 @@ if(PLIANT_WITH_OMPL)
     target_compile_options(pliant_io PRIVATE -fsanitize=fuzzer-no-link)
   endif()
   add_subdirectory(src/ompl_bridge) # pliant::ompl — the OMPL seams
-  list(APPEND PLIANT_EXPORTED_TARGETS pliant_collision pliant_io pliant_ompl pliant_ompl_dep)
+  add_subdirectory(src/app)         # pliant::app — scenario files → OMPL problems
+  list(APPEND PLIANT_EXPORTED_TARGETS pliant_collision pliant_io pliant_ompl pliant_ompl_dep pliant_app)
   add_subdirectory(src/cli)
   if(PLIANT_UNITY_LIBRARIES)  # far less instrumented template code to compile in sanitizer builds
-    set_target_properties(pliant_io pliant_ompl pliant_cli PROPERTIES UNITY_BUILD ON)
+    set_target_properties(pliant_io pliant_ompl pliant_app pliant_cli PROPERTIES UNITY_BUILD ON)
   endif()
 endif()
 

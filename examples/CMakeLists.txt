@@ -2,7 +2,7 @@
 add_executable(deformation_cost deformation_cost.cc)
 target_link_libraries(deformation_cost PRIVATE pliant::pliant)
 add_executable(plan_with_stock_trrt plan_with_stock_trrt.cc)
-target_link_libraries(plan_with_stock_trrt PRIVATE pliant::ompl)
+target_link_libraries(plan_with_stock_trrt PRIVATE pliant::app)
 target_compile_definitions(plan_with_stock_trrt PRIVATE PLIANT_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_executable(plan_arm_through_the_seam plan_arm_through_the_seam.cc)
 target_link_libraries(plan_arm_through_the_seam PRIVATE pliant::ompl)

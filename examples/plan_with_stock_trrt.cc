@@ -8,22 +8,22 @@
 #include <ompl/geometric/planners/rrt/TRRT.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <pliant/app.h>
 #include <pliant/io/scenario.h>
-#include <pliant/ompl_bridge.h>
 
 int main(int argc, char** argv) {
   using namespace pliant;
   ompl::RNG::setSeed(7);  // before any OMPL random generator exists (OMPL 1.5.2)
   const std::string file = argc > 1 ? argv[1] : std::string(PLIANT_EXAMPLE_DATA_DIR) + "/scenarios/triple_wall.cfg";
-  ompl_bridge::ProblemOptions options;
+  app::ProblemOptions options;
   options.objective = ompl_bridge::ObjectiveKind::kWork;  // what stock T-RRT needs
-  const ompl_bridge::DeformationProblem problem = ompl_bridge::MakeDeformationProblem(io::LoadScenario(file), options);
+  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(file), options);
   problem.setup->setPlanner(std::make_shared<ompl::geometric::TRRT>(problem.setup->getSpaceInformation()));
   if (!problem.setup->solve(5.0) || !problem.setup->haveExactSolutionPath()) {
     std::cout << "no exact solution in 5 s\n";
     return 1;
   }
-  const ompl_bridge::PathReport report = ompl_bridge::EvaluatePath(problem, problem.setup->getSolutionPath());
+  const ompl_bridge::PathReport report = app::EvaluatePath(problem, problem.setup->getSolutionPath());
   std::cout << "T-RRT: " << report.states << " states, length " << report.length << " m, deformation cost "
             << report.deformation_cost << " (each cell charged once), " << report.deformation_cost_per_state
             << " (charged per state)\n";

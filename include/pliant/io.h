@@ -13,3 +13,4 @@
 #include <pliant/io/robot_loader.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
+#include <pliant/io/scenario_assets.h>

@@ -10,9 +10,10 @@
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
 #include <pliant/ompl_bridge/joint_space.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
+#include <pliant/ompl_bridge/objective_kind.h>
+#include <pliant/ompl_bridge/path_report.h>
 #include <pliant/ompl_bridge/planner_registry.h>
+#include <pliant/ompl_bridge/planning_query.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
-#include <pliant/ompl_bridge/robot_problem.h>
-#include <pliant/ompl_bridge/scenario_problem.h>
 #include <pliant/ompl_bridge/state_cost_model.h>
 #include <pliant/ompl_bridge/state_map.h>

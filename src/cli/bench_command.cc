@@ -51,13 +51,13 @@ struct Shard {
 
 Shard ParseShard(const std::string& text) {
   if (text.empty()) return {};
-  Shard s;
-  char slash = 0;
-  std::istringstream in(text);
-  in >> s.index >> slash >> s.count;
-  PLIANT_THROW_UNLESS(in && in.peek() == EOF && slash == '/' && s.count >= 1 && s.index >= 1 && s.index <= s.count,
+  const std::size_t slash = text.find('/');
+  const std::optional<int> index = core::ParseInteger<int>(text.substr(0, slash));
+  const std::optional<int> count =
+      slash == std::string::npos ? std::nullopt : core::ParseInteger<int>(text.substr(slash + 1));
+  PLIANT_THROW_UNLESS(index && count && *count >= 1 && *index >= 1 && *index <= *count,
                       "--shard expects I/N with 1 <= I <= N, got '" << text << "'");
-  return s;
+  return {*index, *count};
 }
 
 // What became of one child process.
@@ -255,38 +255,39 @@ struct PlannedRun {
   std::uint32_t seed = 0;
 };
 
-}  // namespace
-
-int RunBench(const BenchOptions& options, const std::string& argv0) {
-  RouteOmplLogToStderr(options.verbose);
-  // Runs are seeded in their own processes. This seed makes the parent's set-up (OMPL samples
-  // projection cell sizes, which the log's common properties show) the same in every shard, so
-  // the planner configs of merged shards match.
-  ompl::RNG::setSeed(kParentSeed);
-  const Shard shard = ParseShard(options.shard);
-  PLIANT_THROW_UNLESS(options.runs >= 0, "--runs must be >= 1, got " << options.runs);
-  PLIANT_THROW_UNLESS(options.time >= 0.0 && std::isfinite(options.time), "--time must be > 0, got " << options.time);
+// The config with the command line's --runs and --time applied.
+io::BenchmarkConfig LoadConfig(const BenchOptions& options) {
+  PLIANT_THROW_UNLESS(options.runs >= 0, "--runs must be >= 1 (0: the config's run_count), got " << options.runs);
+  PLIANT_THROW_UNLESS(options.time >= 0.0 && std::isfinite(options.time),
+                      "--time must be finite and > 0 (0: the config's time_limit), got " << options.time);
   io::BenchmarkConfig config = io::LoadBenchmarkConfig(options.config, options.defines, BenchPlannerNames());
-  io::BenchmarkSettings& b = config.benchmark;
-  if (options.runs > 0) b.run_count = options.runs;
-  if (options.time > 0.0) b.time_limit = options.time;
+  if (options.runs > 0) config.benchmark.run_count = options.runs;
+  if (options.time > 0.0) config.benchmark.time_limit = options.time;
+  return config;
+}
 
-  // Build every planner config once here: bad parameters fail before any run, and the log's
-  // common properties come from the set-up planners, as in OMPL's Benchmark.
+// Every planner config built once: bad parameters fail before any run, and the log's common
+// properties come from the set-up planners, as in OMPL's Benchmark. `selected` marks those
+// --planner picks; a --planner matching none is an error.
+std::vector<BenchPlanner> BuildPlanners(const io::BenchmarkConfig& config, const BenchOptions& options,
+                                        std::vector<bool>* selected) {
   std::vector<BenchPlanner> built;
-  std::vector<bool> selected;
   for (std::size_t k = 0; k < config.planners.size(); ++k) {
     built.push_back(MakeBenchPlanner(config, k));
-    selected.push_back(Selected(config.planners[k], built.back(), options.planners));
+    selected->push_back(Selected(config.planners[k], built.back(), options.planners));
   }
   for (const std::string& f : options.planners) {
     bool any = false;
     for (std::size_t k = 0; k < built.size(); ++k) any = any || Selected(config.planners[k], built[k], {f});
     PLIANT_THROW_UNLESS(any, "--planner '" << f << "' matches no planner config of " << options.config);
   }
+  return built;
+}
 
-  // The global run index g = k * run_count + r orders all runs of the config; shard I/N keeps
-  // those with g mod N == I - 1.
+// The global run index g = k * run_count + r orders all runs of the config; shard I/N keeps
+// those with g mod N == I - 1.
+std::vector<PlannedRun> PlanRuns(const io::BenchmarkConfig& config, const std::vector<bool>& selected, Shard shard) {
+  const io::BenchmarkSettings& b = config.benchmark;
   std::vector<PlannedRun> plan;
   for (std::size_t k = 0; k < config.planners.size(); ++k)
     for (int r = 0; r < b.run_count; ++r) {
@@ -294,18 +295,29 @@ int RunBench(const BenchOptions& options, const std::string& argv0) {
       if (selected[k] && g % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index - 1))
         plan.push_back({k, r, io::RunSeed(b.seed, k, static_cast<std::size_t>(r))});
     }
+  return plan;
+}
 
-  const std::string stem = fs::path(config.source).stem().string();
+// --out, or <output>/<config stem>[.shardIofN].log; its folder is created.
+std::string LogFile(const BenchOptions& options, const io::BenchmarkConfig& config, Shard shard) {
   std::string out = options.out;
   if (out.empty()) {
+    const std::string stem = fs::path(config.source).stem().string();
     const std::string file = options.shard.empty() ? stem + ".log"
                                                    : stem + ".shard" + std::to_string(shard.index) + "of" +
                                                          std::to_string(shard.count) + ".log";
-    out = (fs::path(b.output) / file).string();
+    out = (fs::path(config.benchmark.output) / file).string();
   }
-  const fs::path out_dir = fs::path(out).parent_path();
-  if (!out_dir.empty()) fs::create_directories(out_dir);
+  const fs::path dir = fs::path(out).parent_path();
+  if (!dir.empty()) fs::create_directories(dir);
+  return out;
+}
 
+// The log's header, experiment properties and one entry per selected planner config (no runs
+// yet); `log_index[k]` is config k's entry.
+io::BenchmarkLog LogHeader(const io::BenchmarkConfig& config, const std::vector<BenchPlanner>& built,
+                           const std::vector<bool>& selected, Shard shard, std::vector<std::size_t>* log_index) {
+  const io::BenchmarkSettings& b = config.benchmark;
   io::BenchmarkLog log;
   log.ompl_version = std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
                      std::to_string(OMPL_PATCH_VERSION);  // Debian's OMPL_VERSION string is empty
@@ -328,72 +340,117 @@ int RunBench(const BenchOptions& options, const std::string& argv0) {
   setup_text << "pliant bench " << config.source << " (scenario " << config.scenario.source << ")\n";
   if (!built.empty()) built.front().problem.setup->print(setup_text);
   setup_text << "Properties of benchmarked planners:\n";
-  std::vector<std::size_t> log_index(built.size(), 0);
+  log_index->assign(built.size(), 0);
   for (std::size_t k = 0; k < built.size(); ++k) {
     if (!selected[k]) continue;
     built[k].planner->printProperties(setup_text);
     built[k].planner->printSettings(setup_text);
-    log_index[k] = log.planners.size();
+    (*log_index)[k] = log.planners.size();
     log.planners.push_back({built[k].log_name, built[k].common, {}});
   }
   std::string setup = setup_text.str();
   for (std::size_t at = setup.find("\n|>>>"); at != std::string::npos; at = setup.find("\n|>>>", at))
-    setup[at + 1] = ' ';
+    setup[at + 1] = ' ';  // a line starting "|>>>" would end the log's setup block
   log.setup = setup;
+  return log;
+}
+
+// The `pliant bench-run` command line of one run.
+std::vector<std::string> ChildArgs(const std::string& exe, const io::BenchmarkConfig& config, const PlannedRun& run,
+                                   const BenchOptions& options) {
+  const io::BenchmarkSettings& b = config.benchmark;
+  std::vector<std::string> args = {exe, "bench-run", config.source, "--index", std::to_string(run.config),
+                                   "--run", std::to_string(run.run), "--seed", std::to_string(run.seed),
+                                   "--time", io::FormatLogValue(b.time_limit), "--mem-limit",
+                                   io::FormatLogValue(b.mem_limit)};
+  for (const std::string& d : options.defines) args.insert(args.end(), {"-D", d});
+  if (b.save_paths != io::SavePaths::kNone) args.push_back("--save-path");
+  if (options.verbose) args.push_back("--verbose");
+  return args;
+}
+
+// The progress line on a terminal: "[i/n] label, ETA".
+void ShowProgress(std::size_t i, std::size_t n, const std::string& label, Clock::time_point t0) {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::cerr << "\r\033[K[" << i << "/" << n << "] " << label;
+  if (i > 0) std::cerr << ", ETA " << Duration(elapsed / double(i) * double(n - i));
+  std::cerr << std::flush;
+}
+
+// Saved solution paths: every one (save_paths = all), or each planner config's shortest exact one.
+class PathKeeper {
+ public:
+  PathKeeper(const io::BenchmarkConfig& config, const std::vector<BenchPlanner>& built, fs::path dir)
+      : mode_(config.benchmark.save_paths), stem_(fs::path(config.source).stem().string()), built_(built),
+        dir_(std::move(dir)), shortest_(built.size(), {INFINITY, ""}) {}
+
+  void Add(const PlannedRun& run, const io::BenchmarkRun& row, const std::string& path) {
+    if (path.empty()) return;
+    if (mode_ == io::SavePaths::kAll) {
+      Write(built_[run.config], std::to_string(run.run), path);
+      return;
+    }
+    const auto length = row.find("solution length REAL");
+    const auto solved = row.find("solved BOOLEAN");
+    if (length == row.end() || solved == row.end() || solved->second != "1") return;
+    const std::optional<double> l = core::ParseDouble(length->second);  // written by bench-run
+    if (l && *l < shortest_[run.config].first) shortest_[run.config] = {*l, path};
+  }
+
+  void WriteShortest() const {
+    for (std::size_t k = 0; k < built_.size(); ++k)
+      if (!shortest_[k].second.empty()) Write(built_[k], "shortest", shortest_[k].second);
+  }
+
+ private:
+  void Write(const BenchPlanner& planner, const std::string& tag, const std::string& path) const {
+    const std::string file = stem_ + "_" + planner.planner->getName() + "_" + tag + ".path";
+    WriteFileAtomically((dir_ / file).string(), [&](std::ostream& o) { o << path; });
+  }
+
+  io::SavePaths mode_;
+  std::string stem_;
+  const std::vector<BenchPlanner>& built_;
+  fs::path dir_;
+  std::vector<std::pair<double, std::string>> shortest_;
+};
+
+}  // namespace
+
+int RunBench(const BenchOptions& options, const std::string& argv0) {
+  RouteOmplLogToStderr(options.verbose);
+  // Runs are seeded in their own processes. This seed makes the parent's set-up (OMPL samples
+  // projection cell sizes, which the log's common properties show) the same in every shard, so
+  // the planner configs of merged shards match.
+  ompl::RNG::setSeed(kParentSeed);
+  const Shard shard = ParseShard(options.shard);
+  const io::BenchmarkConfig config = LoadConfig(options);
+  std::vector<bool> selected;
+  const std::vector<BenchPlanner> built = BuildPlanners(config, options, &selected);
+  const std::vector<PlannedRun> plan = PlanRuns(config, selected, shard);
+  const std::string out = LogFile(options, config, shard);
+  std::vector<std::size_t> log_index;
+  io::BenchmarkLog log = LogHeader(config, built, selected, shard, &log_index);
 
   // Runs, one process each, in order.
   const std::string exe = SelfExecutable(argv0);
   const bool tty = isatty(STDERR_FILENO) != 0;
-  std::vector<std::pair<double, std::string>> shortest(built.size(), {INFINITY, ""});
+  PathKeeper paths(config, built, fs::path(out).parent_path());
   const auto t0 = Clock::now();
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlannedRun& run = plan[i];
-    std::vector<std::string> args = {exe,
-                                     "bench-run",
-                                     config.source,
-                                     "--index",
-                                     std::to_string(run.config),
-                                     "--run",
-                                     std::to_string(run.run),
-                                     "--seed",
-                                     std::to_string(run.seed),
-                                     "--time",
-                                     io::FormatLogValue(b.time_limit),
-                                     "--mem-limit",
-                                     io::FormatLogValue(b.mem_limit)};
-    for (const std::string& d : options.defines) args.insert(args.end(), {"-D", d});
-    if (b.save_paths != io::SavePaths::kNone) args.push_back("--save-path");
-    if (options.verbose) args.push_back("--verbose");
     const std::string label = built[run.config].log_name + " run " + std::to_string(run.run);
-    if (tty) {
-      const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-      std::cerr << "\r\033[K[" << i << "/" << plan.size() << "] " << label;
-      if (i > 0) std::cerr << ", ETA " << Duration(elapsed / double(i) * double(plan.size() - i));
-      std::cerr << std::flush;
-    }
-    const ChildOutcome child = RunChild(args, b.time_limit + b.grace, options.verbose);
+    if (tty) ShowProgress(i, plan.size(), label, t0);
+    const ChildOutcome child =
+        RunChild(ChildArgs(exe, config, run, options), config.benchmark.time_limit + config.benchmark.grace,
+                 options.verbose);
     std::string path;
-    io::BenchmarkRun row = ToRun(child, run.seed, run.run, b.time_limit, label, &path);
-    if (!path.empty()) {
-      const std::string file =
-          stem + "_" + built[run.config].planner->getName() + "_" + std::to_string(run.run) + ".path";
-      const auto length = row.find("solution length REAL");
-      const bool exact = row["solved BOOLEAN"] == "1";
-      if (b.save_paths == io::SavePaths::kAll) {
-        WriteFileAtomically((out_dir / file).string(), [&](std::ostream& o) { o << path; });
-      } else if (exact && length != row.end()) {
-        const std::optional<double> l = core::ParseDouble(length->second);  // written by bench-run
-        if (l && *l < shortest[run.config].first) shortest[run.config] = {*l, path};
-      }
-    }
+    io::BenchmarkRun row = ToRun(child, run.seed, run.run, config.benchmark.time_limit, label, &path);
+    paths.Add(run, row, path);
     log.planners[log_index[run.config]].runs.push_back(std::move(row));
   }
   if (tty) std::cerr << "\r\033[K";
-  for (std::size_t k = 0; k < built.size(); ++k) {
-    if (shortest[k].second.empty()) continue;
-    const std::string file = stem + "_" + built[k].planner->getName() + "_shortest.path";
-    WriteFileAtomically((out_dir / file).string(), [&](std::ostream& o) { o << shortest[k].second; });
-  }
+  paths.WriteShortest();
   log.total_duration = std::chrono::duration<double>(Clock::now() - t0).count();
   WriteFileAtomically(out, [&](std::ostream& o) { io::WriteBenchmarkLog(log, o); });
   std::cout << "wrote " << out << " (" << plan.size() << " runs of " << log.planners.size() << " planner configs"

@@ -12,13 +12,13 @@
 #include <ompl/base/Planner.h>
 
 #include <pliant/io/benchmark_config.h>
-#include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/app/scenario_problem.h>
 
 namespace pliant::cli {
 
 /// One planner config of a benchmark, built and set up: its problem and its planner.
 struct BenchPlanner {
-  ompl_bridge::DeformationProblem problem;    ///< Scenario with the config's `problem.*` context.
+  app::DeformationProblem problem;    ///< Scenario with the config's `problem.*` context.
   ompl::base::PlannerPtr planner;             ///< Allocated, parameters set, alias applied, set up.
   std::string log_name;                       ///< "geometric_" + planner name, as OMPL's Benchmark.
   std::map<std::string, std::string> common;  ///< Planner + SpaceInformation params, objective.

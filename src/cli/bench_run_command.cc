@@ -25,6 +25,7 @@
 #include "bench_internal.h"
 #include "cli_support.h"
 #include "commands.h"
+#include "plan_run.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -81,14 +82,14 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   const io::BenchmarkPlanner& p = config.planners[index];
   const io::BenchmarkSettings& b = config.benchmark;
   const std::string where = "[planner] " + p.planner;
-  ompl_bridge::ProblemOptions options;
+  app::ProblemOptions options;
   options.objective = ompl_bridge::ParseObjectiveKind(b.objective);
   options.planner_name = p.planner;
   options.p = p.p.value_or(b.p);  // `<planner>.pliant.p` wins over `[benchmark] pliant.p`
   options.variant = Variant(b.variant);
   const auto make_problem = [&]() {
     try {
-      return ompl_bridge::MakeDeformationProblem(WithContext(config.scenario, p), options);
+      return app::MakeDeformationProblem(WithContext(config.scenario, p), options);
     } catch (const ConfigError&) {
       throw;
     } catch (const FileError&) {  // a missing mesh is the mesh file's error, not the config's
@@ -141,76 +142,91 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   return result;
 }
 
-int RunBenchRun(const BenchRunOptions& options) {
-  // A memory cap for this process only (the parent records what happens when it is hit). Not in
-  // sanitizer builds: ASan reserves terabytes of address space, so any RLIMIT_AS kills it at once.
+namespace {
+
+// A memory cap for this process only (the parent records what happens when it is hit). Not in
+// sanitizer builds: ASan reserves terabytes of address space, so any RLIMIT_AS kills it at once.
+void LimitAddressSpace(double mem_limit_mb) {
 #ifndef PLIANT_SANITIZE
-  if (options.mem_limit_mb > 0.0) {
-    const double bytes = options.mem_limit_mb * 1024.0 * 1024.0;
-    struct rlimit limit {};
-    limit.rlim_cur = limit.rlim_max = bytes >= 1.8e19 ? RLIM_INFINITY : static_cast<rlim_t>(bytes);
-    setrlimit(RLIMIT_AS, &limit);
-  }
+  if (mem_limit_mb <= 0.0) return;
+  const double bytes = mem_limit_mb * 1024.0 * 1024.0;
+  struct rlimit limit {};
+  limit.rlim_cur = limit.rlim_max = bytes >= 1.8e19 ? RLIM_INFINITY : static_cast<rlim_t>(bytes);
+  setrlimit(RLIMIT_AS, &limit);
+#else
+  (void)mem_limit_mb;
 #endif
+}
+
+// The "solution" object of a run with a path: the planner's own path (no simplification, so
+// the cost is the planner's result) measured by pliant, plus OMPL's path properties.
+nlohmann::json SolutionJson(const BenchPlanner& bench, bool exact, bool save_path) {
+  og::SimpleSetup& setup = *bench.problem.setup;
+  og::PathGeometric& path = setup.getSolutionPath();
+  const ompl_bridge::PathReport report = app::EvaluatePath(bench.problem, path);
+  nlohmann::json s = ToJson(report, true);
+  s["approximate"] = !exact;
+  s["correct"] = report.feasible && path.check();
+  s["clearance"] = path.clearance();
+  s["smoothness"] = path.smoothness();
+  s["segments"] = path.getStateCount() > 0 ? path.getStateCount() - 1 : 0;
+  s["difference"] = setup.getProblemDefinition()->getSolutionDifference();
+  s["best_cost"] = path.cost(setup.getOptimizationObjective()).value();
+  if (save_path) {
+    std::ostringstream matrix;
+    path.printAsMatrix(matrix);
+    s["path"] = matrix.str();
+  }
+  return s;
+}
+
+// Loads the config, seeds OMPL, builds the planner config, solves and fills `result` (the seed
+// first, so that an error object still names it).
+void RunOne(const BenchRunOptions& options, nlohmann::json* result) {
+  const io::BenchmarkConfig config = io::LoadBenchmarkConfig(options.config, options.defines, BenchPlannerNames());
+  PLIANT_THROW_UNLESS(options.index < config.planners.size(),
+                      "--index " << options.index << " out of range (" << config.planners.size()
+                                 << " planner configs)");
+  PLIANT_THROW_UNLESS(options.run >= 0, "--run must be >= 0, got " << options.run);
+  const std::uint32_t seed = options.seed ? *options.seed : io::RunSeed(config.benchmark.seed, options.index, options.run);
+  // OMPL 1.5.2 honours the seed only before its first RNG exists: nothing random exists yet.
+  ompl::RNG::setSeed(seed);
+  RouteOmplLogToStderr(options.verbose);
+  const double time_limit = options.time > 0.0 ? options.time : config.benchmark.time_limit;
+  (*result)["seed"] = seed;
+  BenchPlanner bench = MakeBenchPlanner(config, options.index);
+  og::SimpleSetup& setup = *bench.problem.setup;
+  const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
+  si->getMotionValidator()->resetMotionCounter();
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.solve(time_limit);
+  (*result)["time"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const bool has_path = setup.haveSolutionPath();
+  const bool exact = has_path && setup.haveExactSolutionPath();
+  (*result)["status"] = static_cast<int>(ob::PlannerStatus::StatusType(status));
+  (*result)["exact"] = exact;
+  ob::PlannerData data(si);
+  bench.planner->getPlannerData(data);
+  (*result)["graph_states"] = data.numVertices();
+  (*result)["graph_motions"] = data.numEdges();
+  const auto& validator = si->getMotionValidator();
+  const unsigned valid = validator->getValidMotionCount(), invalid = validator->getInvalidMotionCount();
+  if (valid + invalid > 0) (*result)["valid_segment_fraction"] = double(valid) / double(valid + invalid);
+  if (has_path) (*result)["solution"] = SolutionJson(bench, exact, options.save_path);
+  (*result)["memory_mb"] = PeakResidentMb();
+}
+
+}  // namespace
+
+int RunBenchRun(const BenchRunOptions& options) {
+  LimitAddressSpace(options.mem_limit_mb);
   nlohmann::json result;
   try {
-    const io::BenchmarkConfig config = io::LoadBenchmarkConfig(options.config, options.defines, BenchPlannerNames());
-    PLIANT_THROW_UNLESS(options.index < config.planners.size(), "--index " << options.index << " out of range ("
-                                                                           << config.planners.size()
-                                                                           << " planner configs)");
-    PLIANT_THROW_UNLESS(options.run >= 0, "--run must be >= 0, got " << options.run);
-    const std::uint32_t seed =
-        options.seed ? *options.seed : io::RunSeed(config.benchmark.seed, options.index, options.run);
-    // OMPL 1.5.2 honours the seed only before its first RNG exists: nothing random exists yet.
-    ompl::RNG::setSeed(seed);
-    RouteOmplLogToStderr(options.verbose);
-    const double time_limit = options.time > 0.0 ? options.time : config.benchmark.time_limit;
-    result["seed"] = seed;
-    BenchPlanner bench = MakeBenchPlanner(config, options.index);
-    og::SimpleSetup& setup = *bench.problem.setup;
-    const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
-    si->getMotionValidator()->resetMotionCounter();
-
-    const auto t0 = std::chrono::steady_clock::now();
-    const ob::PlannerStatus status = setup.solve(time_limit);
-    result["time"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-    const bool has_path = setup.haveSolutionPath();
-    const bool exact = has_path && setup.haveExactSolutionPath();
-    result["status"] = static_cast<int>(ob::PlannerStatus::StatusType(status));
-    result["exact"] = exact;
-    ob::PlannerData data(si);
-    bench.planner->getPlannerData(data);
-    result["graph_states"] = data.numVertices();
-    result["graph_motions"] = data.numEdges();
-    const auto& validator = si->getMotionValidator();
-    const unsigned valid = validator->getValidMotionCount(), invalid = validator->getInvalidMotionCount();
-    if (valid + invalid > 0) result["valid_segment_fraction"] = double(valid) / double(valid + invalid);
-    if (has_path) {
-      // The planner's own path: no simplification, so the cost is the planner's result.
-      og::PathGeometric& path = setup.getSolutionPath();
-      const ompl_bridge::PathReport report = ompl_bridge::EvaluatePath(bench.problem, path);
-      nlohmann::json s;
-      s["approximate"] = !exact;
-      s["correct"] = report.feasible && path.check();
-      s["length"] = report.length;
-      s["clearance"] = path.clearance();
-      s["smoothness"] = path.smoothness();
-      s["segments"] = path.getStateCount() > 0 ? path.getStateCount() - 1 : 0;
-      s["difference"] = setup.getProblemDefinition()->getSolutionDifference();
-      s["deformation_cost"] = report.deformation_cost;
-      s["deformation_cost_per_state"] = report.deformation_cost_per_state;
-      s["best_cost"] = path.cost(setup.getOptimizationObjective()).value();
-      if (options.save_path) {
-        std::ostringstream matrix;
-        path.printAsMatrix(matrix);
-        s["path"] = matrix.str();
-      }
-      result["solution"] = s;
-    }
-    result["memory_mb"] = PeakResidentMb();
+    RunOne(options, &result);
   } catch (const std::exception& e) {
-    result["error"] = e.what();
+    result["error"] = e.what();  // with whatever was known before the failure (the seed)
     std::cout << result.dump() << std::endl;
     return kBenchRunFailed;
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <pliant/io/scenario.h>
+#include <pliant/io/scenario_assets.h>
 #include <pliant/planning/pareto_sweep.h>
 
 #include "cli_support.h"
@@ -210,41 +213,31 @@ void WriteClassesCsv(const planning::ParetoSweepResult& r, std::ostream& out) {
   }
 }
 
-}  // namespace
+// The scenario's cost model, its files read once, with the grid's out-of-bounds policy.
+std::shared_ptr<const deform::DeformationCostModel> BuildModel(const io::Scenario& scenario,
+                                                               io::ScenarioAssets* assets) {
+  *assets = io::LoadScenarioAssets(scenario);
+  deform::DeformationCostModelParams params;
+  params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
+  return std::make_shared<const deform::DeformationCostModel>(assets->environment, assets->body, params);
+}
 
-int RunPareto(const ParetoOptions& options, const std::string& argv0) {
-  const std::string scenario_path =
-      options.scenario.empty() ? FindBundledScenario(kDefaultScenario, argv0) : options.scenario;
-  const io::Scenario scenario = io::LoadScenario(scenario_path, options.defines);
-  if (scenario.problem.state_space == model::RigidBodySpace::kSE3)
-    throw ArgumentError(scenario_path + ": pliant pareto runs the A* lattice, which covers r3 and se2; "
-                                "this scenario's state space is se3");
-  planning::ParetoSweepParams params;
-  params.pareto_weights = ParseParetoWeights(options.p);
-  params.astar.lattice = scenario.problem.state_space == model::RigidBodySpace::kSE2 ? planning::LatticeKind::kSE2
-                                                                                     : planning::LatticeKind::kTranslation3;
-  deform::DeformationCostModelParams model_params;
-  model_params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
-  const auto model = std::make_shared<const deform::DeformationCostModel>(io::BuildEnvironment(scenario),
-                                                                          io::BuildBody(scenario), model_params);
-  const planning::DeformationAStar lattice(model, params.astar);
-  const planning::LatticeState start = Snap(lattice, scenario.problem.start, "start", scenario_path);
-  const planning::LatticeState goal = Snap(lattice, scenario.problem.goal, "goal", scenario_path);
-  Eigen::AlignedBox3d volume = io::PlanningVolume(scenario);
-  const double slack = 1e-9 * model->environment().geometry().resolution();
+// Poses inside the planning volume (its z unbounded for se2, whose plane is a parameter).
+std::function<bool(const Eigen::Isometry3d&)> InsideVolume(const io::Scenario& scenario, Eigen::AlignedBox3d volume,
+                                                           double resolution) {
+  const double slack = 1e-9 * resolution;
   volume.min().array() -= slack;
   volume.max().array() += slack;
-  if (scenario.problem.state_space == model::RigidBodySpace::kSE2) {  // the plane is a parameter, not bounded
+  if (scenario.problem.state_space == model::RigidBodySpace::kSE2) {
     volume.min().z() = -INFINITY;
     volume.max().z() = INFINITY;
   }
-  params.callbacks.accept_pose = [volume](const Eigen::Isometry3d& X) { return volume.contains(X.translation()); };
-  const planning::ParetoSweepResult r = planning::RunParetoSweep(model, start, goal, params);
+  return [volume](const Eigen::Isometry3d& X) { return volume.contains(X.translation()); };
+}
 
-  bool all_solved = true;
+nlohmann::json RunsJson(const planning::ParetoSweepResult& r) {
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& run : r.runs) {
-    all_solved = all_solved && run.result.solved();
     const auto& a = run.result;
     runs.push_back({{"p", run.p},
                     {"status", StatusName(a.status)},
@@ -259,38 +252,93 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0) {
                     {"class", run.path_class},
                     {"on_front", run.on_front}});
   }
-  nlohmann::json classes = nlohmann::json::array();
-  for (std::size_t c = 0; c < r.classes.size(); ++c) classes.push_back(ClassJson(r, c));
-  nlohmann::json front = nlohmann::json::array();
-  for (std::size_t i : r.front) front.push_back(r.runs[i].p);
+  return runs;
+}
+
+// pareto.csv, classes.csv, pareto.svg and class_<k>.svg (each class's middle run by p order)
+// into `out_dir`; returns the file names written.
+std::vector<std::string> WriteParetoFiles(const planning::ParetoSweepResult& r, const deform::DeformationCostModel& model,
+                                          const std::string& name, const std::string& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path dir(out_dir);
+  WriteFileAtomically((dir / "pareto.csv").string(), [&](std::ostream& out) { WriteParetoCsv(r, out); });
+  WriteFileAtomically((dir / "classes.csv").string(), [&](std::ostream& out) { WriteClassesCsv(r, out); });
+  WriteFileAtomically((dir / "pareto.svg").string(), [&](std::ostream& out) {
+    WriteParetoSvg(r, name + ": A* Pareto sweep, " + std::to_string(r.runs.size()) + " weights", out);
+  });
+  std::vector<std::string> written = {"pareto.csv", "classes.csv", "pareto.svg"};
+  for (std::size_t c = 0; c < r.classes.size(); ++c) {
+    const std::vector<std::size_t>& members = r.classes[c].runs;
+    const auto& run = r.runs[members[members.size() / 2]];
+    const std::string file = "class_" + std::to_string(c) + ".svg";
+    WriteFileAtomically((dir / file).string(), [&](std::ostream& out) {
+      WriteSceneSvg(model, run.result.poses,
+                    name + " — class " + std::to_string(c) + " (" + r.classes[c].signature + "), p " +
+                        FormatNumber(run.p),
+                    out);
+    });
+    written.push_back(file);
+  }
+  return written;
+}
+
+// The run table, the classes, the front and the totals.
+void PrintSweep(const planning::ParetoSweepResult& r, double resolution, std::ostream& out) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%8s %-16s %6s %12s %14s %12s %10s %9s %5s %5s\n", "p", "status", "states",
+                "length", "deformation", "objective", "expanded", "time_ms", "class", "front");
+  out << line;
+  for (const auto& run : r.runs) {
+    const auto& a = run.result;
+    std::snprintf(line, sizeof line, "%8.4g %-16s %6zu %12.4f %14.4f %12.4f %10lld %9.2f %5d %5s\n", run.p,
+                  StatusName(a.status).c_str(), a.path.size(), a.length_cells, a.deformation_cost, a.objective,
+                  static_cast<long long>(a.expansions), 1e3 * run.time_s, run.path_class, run.on_front ? "*" : "");
+    out << line;
+  }
+  out << "\nlength in cells of " << FormatNumber(resolution)
+      << " m; deformation = sum of state costs over the path\n\nclasses\n";
+  for (std::size_t c = 0; c < r.classes.size(); ++c)
+    out << "  " << c << "  p " << FormatNumber(r.classes[c].min_p) << "–" << FormatNumber(r.classes[c].max_p) << "  ("
+        << r.classes[c].runs.size() << " runs)  " << r.classes[c].signature << "\n     "
+        << r.passages->DescribeKey(r.classes[c].key) << "\n";
+  const double rate = r.total_time_s > 0.0 ? static_cast<double>(r.total_expansions) / r.total_time_s : 0.0;
+  out << "\nfront      " << r.front.size() << " of " << r.runs.size() << " runs\n"
+      << "total      " << FormatNumber(r.total_time_s) << " s, " << r.total_expansions << " expansions ("
+      << FormatNumber(rate) << " per s)\n";
+}
+
+}  // namespace
+
+int RunPareto(const ParetoOptions& options, const std::string& argv0) {
+  const std::string scenario_path =
+      options.scenario.empty() ? FindBundledScenario(kDefaultScenario, argv0) : options.scenario;
+  const io::Scenario scenario = io::LoadScenario(scenario_path, options.defines);
+  if (scenario.problem.state_space == model::RigidBodySpace::kSE3)
+    throw ArgumentError(scenario_path + ": pliant pareto runs the A* lattice, which covers r3 and se2; "
+                                        "this scenario's state space is se3");
+  planning::ParetoSweepParams params;
+  params.pareto_weights = ParseParetoWeights(options.p);
+  params.astar.lattice = scenario.problem.state_space == model::RigidBodySpace::kSE2 ? planning::LatticeKind::kSE2
+                                                                                     : planning::LatticeKind::kTranslation3;
+  io::ScenarioAssets assets;
+  const auto model = BuildModel(scenario, &assets);
+  const double resolution = model->environment().geometry().resolution();
+  const planning::DeformationAStar lattice(model, params.astar);
+  const planning::LatticeState start = Snap(lattice, scenario.problem.start, "start", scenario_path);
+  const planning::LatticeState goal = Snap(lattice, scenario.problem.goal, "goal", scenario_path);
+  params.callbacks.accept_pose = InsideVolume(scenario, assets.volume, resolution);
+  const planning::ParetoSweepResult r = planning::RunParetoSweep(model, start, goal, params);
+  const bool all_solved =
+      std::all_of(r.runs.begin(), r.runs.end(), [](const auto& run) { return run.result.solved(); });
 
   std::vector<std::string> written;
-  if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    const std::filesystem::path dir(options.out_dir);
-    WriteFileAtomically((dir / "pareto.csv").string(), [&](std::ostream& out) { WriteParetoCsv(r, out); });
-    WriteFileAtomically((dir / "classes.csv").string(), [&](std::ostream& out) { WriteClassesCsv(r, out); });
-    WriteFileAtomically((dir / "pareto.svg").string(), [&](std::ostream& out) {
-      WriteParetoSvg(r, scenario.problem.name + ": A* Pareto sweep, " + std::to_string(r.runs.size()) + " weights",
-                     out);
-    });
-    written = {"pareto.csv", "classes.csv", "pareto.svg"};
-    for (std::size_t c = 0; c < r.classes.size(); ++c) {
-      const std::vector<std::size_t>& members = r.classes[c].runs;
-      const auto& run = r.runs[members[members.size() / 2]];  // the class's middle run by p order
-      const std::string name = "class_" + std::to_string(c) + ".svg";
-      WriteFileAtomically((dir / name).string(), [&](std::ostream& out) {
-        WriteSceneSvg(*model, run.result.poses,
-                      scenario.problem.name + " — class " + std::to_string(c) + " (" + r.classes[c].signature +
-                          "), p " + FormatNumber(run.p),
-                      out);
-      });
-      written.push_back(name);
-    }
-  }
+  if (!options.out_dir.empty()) written = WriteParetoFiles(r, *model, scenario.problem.name, options.out_dir);
 
-  const double rate = r.total_time_s > 0.0 ? static_cast<double>(r.total_expansions) / r.total_time_s : 0.0;
   if (options.json) {
+    nlohmann::json classes = nlohmann::json::array();
+    for (std::size_t c = 0; c < r.classes.size(); ++c) classes.push_back(ClassJson(r, c));
+    nlohmann::json front = nlohmann::json::array();
+    for (std::size_t i : r.front) front.push_back(r.runs[i].p);
     nlohmann::json j;
     j["scenario"] = scenario.problem.name;
     j["scenario_file"] = scenario_path;
@@ -301,8 +349,8 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0) {
     j["all_solved"] = all_solved;
     j["total_time_s"] = r.total_time_s;
     j["total_expansions"] = r.total_expansions;
-    j["expansions_per_s"] = rate;
-    j["runs"] = runs;
+    j["expansions_per_s"] = r.total_time_s > 0.0 ? static_cast<double>(r.total_expansions) / r.total_time_s : 0.0;
+    j["runs"] = RunsJson(r);
     j["classes"] = classes;
     j["front_p"] = front;
     if (!options.out_dir.empty()) {
@@ -314,23 +362,7 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0) {
   }
   std::cout << "scenario   " << scenario.problem.name << " (" << scenario_path << "), "
             << model::ToString(scenario.problem.state_space) << " lattice, " << r.runs.size() << " weights\n\n";
-  std::printf("%8s %-16s %6s %12s %14s %12s %10s %9s %5s %5s\n", "p", "status", "states", "length", "deformation",
-              "objective", "expanded", "time_ms", "class", "front");
-  for (const auto& run : r.runs) {
-    const auto& a = run.result;
-    std::printf("%8.4g %-16s %6zu %12.4f %14.4f %12.4f %10lld %9.2f %5d %5s\n", run.p, StatusName(a.status).c_str(),
-                a.path.size(), a.length_cells, a.deformation_cost, a.objective, static_cast<long long>(a.expansions),
-                1e3 * run.time_s, run.path_class, run.on_front ? "*" : "");
-  }
-  std::cout << "\nlength in cells of " << FormatNumber(model->environment().geometry().resolution())
-            << " m; deformation = sum of state costs over the path\n\nclasses\n";
-  for (std::size_t c = 0; c < r.classes.size(); ++c)
-    std::cout << "  " << c << "  p " << FormatNumber(r.classes[c].min_p) << "–" << FormatNumber(r.classes[c].max_p)
-              << "  (" << r.classes[c].runs.size() << " runs)  " << r.classes[c].signature << "\n     "
-              << r.passages->DescribeKey(r.classes[c].key) << "\n";
-  std::cout << "\nfront      " << r.front.size() << " of " << r.runs.size() << " runs\n"
-            << "total      " << FormatNumber(r.total_time_s) << " s, " << r.total_expansions << " expansions ("
-            << FormatNumber(rate) << " per s)\n";
+  PrintSweep(r, resolution, std::cout);
   if (!options.out_dir.empty()) {
     std::cout << "wrote      " << options.out_dir << "/{";
     for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? "," : "") << written[i];

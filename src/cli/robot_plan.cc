@@ -3,19 +3,18 @@
 /// Implementation of robot_plan.h.
 #include "robot_plan.h"
 
-#include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
+#include <pliant/app/robot_problem.h>
+#include <pliant/core/error.h>
 #include <pliant/io/robot_scenario.h>
-#include <pliant/ompl_bridge/planner_registry.h>
-#include <pliant/ompl_bridge/robot_problem.h>
 
 #include "cli_support.h"
+#include "plan_run.h"
 #include "scene_drawing.h"
 
 namespace og = ompl::geometric;
@@ -27,7 +26,7 @@ constexpr std::size_t kDrawnStates = 6;
 
 // Link outlines (world-frame points of every link body) at ~kDrawnStates samples, and the trace
 // of the last link's origin through every sample.
-void DrawArm(const ompl_bridge::RobotProblem& problem, const ompl_bridge::RobotPathReport& report,
+void DrawArm(const app::RobotProblem& problem, const ompl_bridge::PathReport& report,
              std::vector<std::vector<Eigen::Vector3d>>* outlines_W, std::vector<Eigen::Vector3d>* trace_W) {
   const model::KinematicTree& tree = *problem.tree;
   model::KinematicData data(tree);
@@ -47,92 +46,69 @@ void DrawArm(const ompl_bridge::RobotProblem& problem, const ompl_bridge::RobotP
   }
 }
 
+// A link's cost model (each holds the environment grid), or nullptr for an arm without bodies.
+const deform::DeformationCostModel* AnyLinkModel(const app::RobotProblem& problem) {
+  for (int l = 0; l < problem.tree->num_links(); ++l)
+    if (const deform::DeformationCostModel* m = problem.model->link_model(l)) return m;
+  return nullptr;
+}
+
+// One joint configuration per path state.
+void WritePathCsv(const app::RobotProblem& problem, const og::PathGeometric& path, std::ostream& out) {
+  out << "index" << std::setprecision(9);
+  for (int k = 0; k < problem.tree->num_positions(); ++k) out << ",q" << k;
+  out << '\n';
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    out << i;
+    const Eigen::VectorXd q = problem.map->ToConfiguration(path.getState(i));
+    for (int k = 0; k < q.size(); ++k) out << ',' << q[k];
+    out << '\n';
+  }
+}
+
+// path.csv (if solved) and scene.svg into `out_dir`.
+void WriteOutputs(const app::RobotProblem& problem, og::SimpleSetup& setup, const PlanRun& run,
+                  const std::string& title, const std::string& out_dir) {
+  std::vector<std::vector<Eigen::Vector3d>> outlines_W;
+  std::vector<Eigen::Vector3d> trace_W;
+  DrawArm(problem, run.report, &outlines_W, &trace_W);
+  WritePlanFiles(out_dir, run, [&](std::ostream& out) { WritePathCsv(problem, setup.getSolutionPath(), out); },
+                 {{"scene.svg", [&](std::ostream& out) {
+                     WriteSceneSvgOutlines(AnyLinkModel(problem)->environment(), outlines_W, trace_W, title, out);
+                   }}});
+}
+
 }  // namespace
 
 int RunRobotPlan(const PlanOptions& options, const std::string& scenario_path) {
   const io::RobotScenario scenario = io::LoadRobotScenario(scenario_path, options.defines);
-  ompl_bridge::ProblemOptions problem_options;
-  problem_options.objective = ompl_bridge::ParseObjectiveKind(options.objective);
-  problem_options.planner_name = options.planner;
-  problem_options.p = options.p;
-  PLIANT_THROW_UNLESS(std::isfinite(options.time) && options.time > 0.0,
-                      "--time must be finite and > 0, got " << options.time);
-  const ompl_bridge::RobotProblem problem = ompl_bridge::MakeRobotProblem(scenario, problem_options);
+  const app::RobotProblem problem = app::MakeRobotProblem(scenario, ToProblemOptions(options));
+  if (!options.out_dir.empty() && AnyLinkModel(problem) == nullptr)  // checked before planning
+    throw ArgumentError("--out: robot '" + problem.tree->name() + "' of " + scenario_path +
+                        " has no link with collision geometry, so there is no scene to draw");
   og::SimpleSetup& setup = *problem.setup;
-  const auto planner = ompl_bridge::PlannerRegistry::Default().Allocate(options.planner, setup.getSpaceInformation(),
-                                                                        ParseKeyValues(options.params, "--param"));
-  setup.setPlanner(planner);
-  setup.setup();
+  PlanRun run = SolvePlan(setup, options);
+  if (run.solved) run.report = app::EvaluatePath(problem, setup.getSolutionPath());
 
-  const auto t0 = std::chrono::steady_clock::now();
-  const ompl::base::PlannerStatus status = setup.solve(options.time);
-  const double time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const bool solved = static_cast<bool>(status) && setup.haveSolutionPath();
-  const bool exact = solved && setup.haveExactSolutionPath();
-  ompl_bridge::RobotPathReport report;
-  if (solved) report = ompl_bridge::EvaluateRobotPath(problem, setup.getSolutionPath());
-
-  nlohmann::json result;
+  nlohmann::json result = ToJson(run, ompl_bridge::ToString(problem.objective), options);
   result["scenario"] = scenario.name;
   result["scenario_file"] = scenario_path;
   result["robot"] = problem.tree->name();
-  result["planner"] = planner->getName();
-  result["objective"] = ompl_bridge::ToString(problem.objective);
-  result["seed"] = options.seed;
-  result["status"] = status.asString();
-  result["solved"] = solved;
-  result["exact"] = exact;
-  result["time_s"] = time_s;
-  result["length"] = solved ? nlohmann::json(report.length) : nlohmann::json(nullptr);
-  result["deformation_cost_per_state"] = solved ? nlohmann::json(report.deformation_cost) : nlohmann::json(nullptr);
-  result["max_state_cost"] = solved ? nlohmann::json(report.max_state_cost) : nlohmann::json(nullptr);
-  result["path_feasible"] = solved ? nlohmann::json(report.feasible) : nlohmann::json(nullptr);
-  result["states"] = report.states;
-
   if (!options.out_dir.empty()) {
-    std::filesystem::create_directories(options.out_dir);
-    const std::filesystem::path dir(options.out_dir);
-    const std::string title =
-        scenario.name + " — " + planner->getName() + (solved ? (exact ? ", solved" : ", approximate") : ", not solved");
-    if (solved)
-      WriteFileAtomically((dir / "path.csv").string(), [&](std::ostream& out) {
-        out << "index" << std::setprecision(9);
-        for (int k = 0; k < problem.tree->num_positions(); ++k) out << ",q" << k;
-        out << '\n';
-        const og::PathGeometric& path = setup.getSolutionPath();
-        for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-          out << i;
-          const Eigen::VectorXd q = problem.map->ToConfiguration(path.getState(i));
-          for (int k = 0; k < q.size(); ++k) out << ',' << q[k];
-          out << '\n';
-        }
-      });
-    std::vector<std::vector<Eigen::Vector3d>> outlines_W;
-    std::vector<Eigen::Vector3d> trace_W;
-    DrawArm(problem, report, &outlines_W, &trace_W);
-    const deform::DeformationCostModel* any = nullptr;
-    for (int l = 0; l < problem.tree->num_links() && any == nullptr; ++l) any = problem.model->link_model(l);
-    WriteFileAtomically((dir / "scene.svg").string(), [&](std::ostream& out) {
-      WriteSceneSvgOutlines(any->environment(), outlines_W, trace_W, title, out);
-    });
+    WriteOutputs(problem, setup, run, PlanTitle(scenario.name, run), options.out_dir);
     result["out_dir"] = options.out_dir;
   }
 
   if (options.json) {
     std::cout << result.dump() << std::endl;
-  } else {
-    std::cout << "scenario   " << scenario.name << " (" << scenario_path << "), robot " << problem.tree->name()
-              << "\nplanner    " << planner->getName() << ", objective " << result["objective"].get<std::string>()
-              << ", seed " << options.seed << "\nresult     "
-              << (solved ? (exact ? "solved" : "approximate solution") : "not solved") << " in " << FormatNumber(time_s)
-              << " s (" << status.asString() << ")\n";
-    if (solved)
-      std::cout << "path       " << report.states << " states, length " << FormatNumber(report.length)
-                << ", deformation cost " << FormatNumber(report.deformation_cost) << " (per state), max state cost "
-                << FormatNumber(report.max_state_cost) << (report.feasible ? "" : ", RE-VALIDATION FAILED") << "\n";
-    if (!options.out_dir.empty()) std::cout << "wrote      " << options.out_dir << "/{path.csv,scene.svg}\n";
+    return ExitCode(run);
   }
-  return exact ? 0 : 2;
+  std::cout << "scenario   " << scenario.name << " (" << scenario_path << "), robot " << problem.tree->name()
+            << "\nplanner    " << run.planner->getName() << ", objective " << result["objective"].get<std::string>()
+            << ", seed " << options.seed << "\n";
+  PrintResult(run, std::cout);
+  if (!options.out_dir.empty()) std::cout << "wrote      " << options.out_dir << "/{path.csv,scene.svg}\n";
+  return ExitCode(run);
 }
 
 }  // namespace pliant::cli

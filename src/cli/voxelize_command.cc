@@ -88,110 +88,149 @@ std::vector<MaterialRule> ParseRules(const std::vector<std::string>& items) {
 
 nlohmann::json Vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-}  // namespace
-
-int RunVoxelize(const VoxelizeOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+void CheckOptions(const VoxelizeOptions& options) {
   if (!(std::isfinite(options.resolution) && options.resolution > 0.0))
     throw ArgumentError("--resolution must be finite and > 0, got " + FormatNumber(options.resolution));
   if (!(std::isfinite(options.padding) && options.padding >= 0.0))
     throw ArgumentError("--padding must be finite and >= 0, got " + FormatNumber(options.padding));
   if (options.margin < 0) throw ArgumentError("--margin must be >= 0, got " + std::to_string(options.margin));
-  std::vector<MaterialRule> rules = ParseRules(options.materials);
+}
 
+io::MeshLoadOptions LoadOptions(const VoxelizeOptions& options) {
   io::MeshLoadOptions load;
   load.scale = options.scale;
   if (options.frame == "zup") load.frame = io::MeshFrame::kZUp;
   else if (options.frame == "assimp") load.frame = io::MeshFrame::kAsImported;
   else throw ArgumentError("--frame must be zup or assimp, got '" + options.frame + "'");
-  const std::vector<io::MeshPart> parts = io::LoadMeshParts(options.mesh, load);
+  return load;
+}
 
-  // Group the parts by rule: the whole-mesh rule first, then the named ones in the order given,
-  // so a named node's material overwrites the default where they meet.
-  std::vector<model::TriangleMesh> groups(rules.size());
-  std::vector<std::string> names;
-  std::vector<bool> used(rules.size(), false);
+/// The mesh's parts grouped by rule (the whole-mesh rule first, then the named ones in the
+/// order given, so a named node's material overwrites the default where they meet), with the
+/// totals the summary reports.
+struct PartGroups {
+  std::vector<model::TriangleMesh> meshes;  ///< One per rule.
+  std::vector<std::string> names;           ///< Every part's name, in file order.
   Eigen::AlignedBox3d bounds;
   std::size_t triangles = 0, vertices = 0;
+};
+
+/// @throws ArgumentError for a rule naming no part.
+PartGroups GroupParts(const std::vector<io::MeshPart>& parts, const std::vector<MaterialRule>& rules,
+                      const std::string& mesh_file) {
+  PartGroups g;
+  g.meshes.resize(rules.size());
+  std::vector<bool> used(rules.size(), false);
   for (const io::MeshPart& part : parts) {
-    names.push_back(part.name);
+    g.names.push_back(part.name);
     std::size_t rule = 0;
     for (std::size_t r = 1; r < rules.size(); ++r)
       if (rules[r].node == part.name) rule = r;
-    model::AppendMesh(part.mesh, &groups[rule]);
+    model::AppendMesh(part.mesh, &g.meshes[rule]);
     used[rule] = true;
-    bounds.extend(model::ComputeBounds(part.mesh));
-    triangles += part.mesh.num_triangles();
-    vertices += part.mesh.num_vertices();
+    g.bounds.extend(model::ComputeBounds(part.mesh));
+    g.triangles += part.mesh.num_triangles();
+    g.vertices += part.mesh.num_vertices();
   }
   for (std::size_t r = 0; r < rules.size(); ++r)
     if (!rules[r].node.empty() && !used[r]) {
       std::string known;
-      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw ArgumentError("--material: no part of " + options.mesh + " is named '" + rules[r].node +
-                                  "' (parts: " + known + ")");
+      for (const std::string& n : g.names) known += (known.empty() ? "" : ", ") + n;
+      throw ArgumentError("--material: no part of " + mesh_file + " is named '" + rules[r].node + "' (parts: " +
+                          known + ")");
     }
+  return g;
+}
 
+/// The grid bounding the parts (margin and padding cells around them), each group rasterized
+/// with its rule's material.
+grid::VoxelGrid<deform::DeformationVoxel> Rasterize(const PartGroups& groups, const std::vector<MaterialRule>& rules,
+                                                    const VoxelizeOptions& options) {
   const int pad_cells = static_cast<int>(std::ceil(options.padding / options.resolution - 1e-9));
-  const grid::GridGeometry geometry = model::BoundingGridGeometry(bounds, options.resolution, options.margin + pad_cells);
+  const grid::GridGeometry geometry =
+      model::BoundingGridGeometry(groups.bounds, options.resolution, options.margin + pad_cells);
   grid::VoxelGrid<deform::DeformationVoxel> grid(geometry, deform::DeformationVoxel::Empty());
   model::MeshRasterizeParams raster;
   raster.fill_interior = !options.shell_only;
   raster.padding = options.padding;
   raster.num_threads = options.threads > 0 ? options.threads : core::HardwareThreads();
   for (std::size_t r = 0; r < rules.size(); ++r)
-    if (!groups[r].triangles.empty()) model::RasterizeMesh(groups[r], rules[r].material, raster, &grid);
-  const double voxelize_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!groups.meshes[r].triangles.empty()) model::RasterizeMesh(groups.meshes[r], rules[r].material, raster, &grid);
+  return grid;
+}
 
-  io::WriteGridFile(options.out, grid);
-  const auto bytes = std::filesystem::file_size(options.out);
-
+/// Cells per distinct material, and the occupied total.
+nlohmann::json MaterialCounts(const grid::VoxelGrid<deform::DeformationVoxel>& grid, std::int64_t* occupied) {
   std::map<std::tuple<float, float, std::uint32_t>, std::int64_t> counts;
-  std::int64_t occupied = 0;
+  *occupied = 0;
   for (const deform::DeformationVoxel& v : grid.values())
     if (v != deform::DeformationVoxel::Empty()) {
       ++counts[{v.deformability, v.sensitivity, v.object_id}];
-      ++occupied;
+      ++*occupied;
     }
   nlohmann::json materials = nlohmann::json::array();
   for (const auto& [key, n] : counts)
     materials.push_back({{"deformability", std::get<0>(key)}, {"sensitivity", std::get<1>(key)},
                          {"object_id", std::get<2>(key)}, {"cells", n}});
-  const Eigen::Vector3d origin = geometry.X_WG().translation();
-  nlohmann::json out;
-  out["mesh"] = options.mesh;
-  out["triangles"] = triangles;
-  out["vertices"] = vertices;
-  out["parts"] = names;
-  out["bounds"] = {{"min", Vec(bounds.min())}, {"max", Vec(bounds.max())}};
-  out["grid"] = {{"dims", {geometry.dims().x(), geometry.dims().y(), geometry.dims().z()}},
-                 {"resolution", geometry.resolution()},
-                 {"origin", Vec(origin)},
-                 {"cells", geometry.num_cells()}};
-  out["occupied_cells"] = occupied;
-  out["materials"] = materials;
-  out["out"] = options.out;
-  out["bytes"] = bytes;
-  out["voxelize_s"] = voxelize_s;
-  if (options.json) {
-    std::cout << out.dump() << std::endl;
-    return 0;
-  }
-  std::cout << "mesh       " << options.mesh << ": " << triangles << " triangles, " << vertices << " vertices, "
-            << parts.size() << " part" << (parts.size() == 1 ? "" : "s") << "\n"
-            << "bounds     (" << FormatNumber(bounds.min().x()) << ", " << FormatNumber(bounds.min().y()) << ", "
-            << FormatNumber(bounds.min().z()) << ") .. (" << FormatNumber(bounds.max().x()) << ", "
-            << FormatNumber(bounds.max().y()) << ", " << FormatNumber(bounds.max().z()) << ") m\n"
-            << "grid       " << geometry.dims().x() << " x " << geometry.dims().y() << " x " << geometry.dims().z()
-            << " cells of " << FormatNumber(geometry.resolution()) << " m, origin (" << FormatNumber(origin.x()) << ", "
-            << FormatNumber(origin.y()) << ", " << FormatNumber(origin.z()) << ")\n"
-            << "occupied   " << occupied << " of " << geometry.num_cells() << " cells"
-            << (options.shell_only ? " (shell only)" : "") << ", in " << FormatNumber(voxelize_s) << " s\n";
-  for (const auto& m : materials)
-    std::cout << "material   D " << FormatNumber(m["deformability"].get<double>()) << ", S "
-              << FormatNumber(m["sensitivity"].get<double>()) << ", id " << m["object_id"].get<std::uint32_t>() << ": "
-              << m["cells"].get<std::int64_t>() << " cells\n";
-  std::cout << "wrote      " << options.out << " (" << bytes << " bytes)" << std::endl;
+  return materials;
+}
+
+void PrintSummary(const nlohmann::json& j, const VoxelizeOptions& options, std::ostream& out) {
+  const auto vec = [](const nlohmann::json& v) {
+    return "(" + FormatNumber(v[0].get<double>()) + ", " + FormatNumber(v[1].get<double>()) + ", " +
+           FormatNumber(v[2].get<double>()) + ")";
+  };
+  const nlohmann::json& g = j["grid"];
+  const std::size_t parts = j["parts"].size();
+  out << "mesh       " << options.mesh << ": " << j["triangles"].get<std::size_t>() << " triangles, "
+      << j["vertices"].get<std::size_t>() << " vertices, " << parts << " part" << (parts == 1 ? "" : "s") << "\n"
+      << "bounds     " << vec(j["bounds"]["min"]) << " .. " << vec(j["bounds"]["max"]) << " m\n"
+      << "grid       " << g["dims"][0].get<long long>() << " x " << g["dims"][1].get<long long>() << " x "
+      << g["dims"][2].get<long long>() << " cells of " << FormatNumber(g["resolution"].get<double>()) << " m, origin "
+      << vec(g["origin"]) << "\n"
+      << "occupied   " << j["occupied_cells"].get<std::int64_t>() << " of " << g["cells"].get<std::int64_t>()
+      << " cells" << (options.shell_only ? " (shell only)" : "") << ", in "
+      << FormatNumber(j["voxelize_s"].get<double>()) << " s\n";
+  for (const auto& m : j["materials"])
+    out << "material   D " << FormatNumber(m["deformability"].get<double>()) << ", S "
+        << FormatNumber(m["sensitivity"].get<double>()) << ", id " << m["object_id"].get<std::uint32_t>() << ": "
+        << m["cells"].get<std::int64_t>() << " cells\n";
+  out << "wrote      " << options.out << " (" << j["bytes"].get<std::uintmax_t>() << " bytes)" << std::endl;
+}
+
+}  // namespace
+
+int RunVoxelize(const VoxelizeOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CheckOptions(options);
+  const std::vector<MaterialRule> rules = ParseRules(options.materials);
+  const std::vector<io::MeshPart> parts = io::LoadMeshParts(options.mesh, LoadOptions(options));
+  const PartGroups groups = GroupParts(parts, rules, options.mesh);
+  const grid::VoxelGrid<deform::DeformationVoxel> grid = Rasterize(groups, rules, options);
+  const double voxelize_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  io::WriteGridFile(options.out, grid);
+
+  const grid::GridGeometry& geometry = grid.geometry();
+  std::int64_t occupied = 0;
+  nlohmann::json j;
+  j["mesh"] = options.mesh;
+  j["triangles"] = groups.triangles;
+  j["vertices"] = groups.vertices;
+  j["parts"] = groups.names;
+  j["bounds"] = {{"min", Vec(groups.bounds.min())}, {"max", Vec(groups.bounds.max())}};
+  j["grid"] = {{"dims", {geometry.dims().x(), geometry.dims().y(), geometry.dims().z()}},
+               {"resolution", geometry.resolution()},
+               {"origin", Vec(geometry.X_WG().translation())},
+               {"cells", geometry.num_cells()}};
+  j["materials"] = MaterialCounts(grid, &occupied);
+  j["occupied_cells"] = occupied;
+  j["out"] = options.out;
+  j["bytes"] = std::filesystem::file_size(options.out);
+  j["voxelize_s"] = voxelize_s;
+  if (options.json)
+    std::cout << j.dump() << std::endl;
+  else
+    PrintSummary(j, options, std::cout);
   return 0;
 }
 

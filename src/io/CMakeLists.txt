@@ -38,3 +38,6 @@ endif()
 
 # Robot scenarios: a URDF arm with per-link mesh point bodies in a box environment.
 target_sources(pliant_io PRIVATE robot_scenario.cc)
+
+# Every file a scenario names, read once (rigid-body and robot scenarios).
+target_sources(pliant_io PRIVATE scenario_assets.cc)

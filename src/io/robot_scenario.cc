@@ -16,6 +16,7 @@
 #include <pliant/model/triangle_mesh.h>
 #include <pliant/model/voxelize.h>
 
+#include "robot_scenario_internal.h"
 #include "scenario_internal.h"
 
 namespace pliant::io {
@@ -99,11 +100,9 @@ bool IsRigidShape(const deform::MaterialShape& shape) { return shape.material.de
 
 // Under rigid_environment = exact: rigid shapes become meshes, so a later `empty` shape cannot
 // carve them, and deformable links (which get no mesh) would pass through them unjudged.
-void CheckExactEnvironment(const IniFile& ini, const RobotScenario& scenario) {
+void CheckExactEnvironment(const IniFile& ini, const RobotScenario& scenario,
+                           const std::vector<const IniSection*>& sections) {
   const std::vector<deform::MaterialShape>& shapes = scenario.environment.environment_shapes;
-  std::vector<const IniSection*> sections;  // the shape sections, in the order of `shapes`
-  for (const IniSection* s : ini.SectionsWithPrefix("pliant."))
-    if (s->name().rfind("pliant.box.", 0) == 0 || s->name().rfind("pliant.cylinder.", 0) == 0) sections.push_back(s);
   bool any_rigid = false;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     if (!IsRigidShape(shapes[i])) continue;
@@ -156,8 +155,10 @@ RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::
   ReadRobotSection(ini.GetSection(kRobotSection), file_dir, &scenario.robot);
   scenario.environment.source = path;
   scenario.environment.problem.name = scenario.name;
-  internal::ReadEnvironmentSections(ini, &scenario.environment);
-  if (scenario.robot.rigid_environment == RigidEnvironment::kExact) CheckExactEnvironment(ini, scenario);
+  std::vector<const IniSection*> shape_sections;
+  internal::ReadPliantSections(ini, internal::ScenarioKind::kRobot, &scenario.environment, &shape_sections);
+  if (scenario.robot.rigid_environment == RigidEnvironment::kExact)
+    CheckExactEnvironment(ini, scenario, shape_sections);
   ini.CheckAllConsumed();
   return scenario;
 }
@@ -185,13 +186,6 @@ model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario) {
 
 namespace {
 
-// A mesh collision file in the link frame: loaded, scaled, posed by X_LG.
-model::TriangleMesh LinkMeshPart(const model::CollisionGeometry& g) {
-  Eigen::Affine3d X = Eigen::Affine3d(g.X_LG.matrix());
-  X = X * Eigen::Scaling(g.mesh_scale);
-  return model::TransformMesh(LoadTriangleMesh(g.mesh_path), X);
-}
-
 // Material of every link: `material.LINK` or the default.
 std::vector<deform::DeformationVoxel> LinkMaterials(const RobotScenario& scenario, const model::KinematicTree& tree,
                                                     const char* who) {
@@ -206,17 +200,83 @@ std::vector<deform::DeformationVoxel> LinkMaterials(const RobotScenario& scenari
 
 }  // namespace
 
-std::vector<model::TriangleMesh> LoadLinkCollisionMeshes(const RobotScenario& scenario,
-                                                         const model::KinematicTree& tree) {
+namespace internal {
+
+std::vector<model::TriangleMesh> LoadLinkMeshFiles(const model::KinematicTree& tree) {
+  std::vector<model::TriangleMesh> meshes_L(static_cast<std::size_t>(tree.num_links()));
+  for (int l = 0; l < tree.num_links(); ++l)
+    for (const model::CollisionGeometry& g : tree.link(l).collisions) {
+      if (g.type != model::GeometryType::kMesh) continue;
+      Eigen::Affine3d X = Eigen::Affine3d(g.X_LG.matrix());
+      X = X * Eigen::Scaling(g.mesh_scale);
+      model::AppendMesh(model::TransformMesh(LoadTriangleMesh(g.mesh_path), X), &meshes_L[static_cast<std::size_t>(l)]);
+    }
+  return meshes_L;
+}
+
+std::vector<model::TriangleMesh> LinkCollisionMeshes(const RobotScenario& scenario, const model::KinematicTree& tree,
+                                                     const std::vector<model::TriangleMesh>& mesh_files_L) {
   const std::vector<deform::DeformationVoxel> materials = LinkMaterials(scenario, tree, "LoadLinkCollisionMeshes");
   std::vector<model::TriangleMesh> meshes(static_cast<std::size_t>(tree.num_links()));
   for (int l = 0; l < tree.num_links(); ++l) {
-    if (materials[static_cast<std::size_t>(l)].deformability > 0.0f) continue;
+    const auto i = static_cast<std::size_t>(l);
+    if (materials[i].deformability > 0.0f) continue;
+    meshes[i] = mesh_files_L[i];
     for (const model::CollisionGeometry& g : tree.link(l).collisions)
-      model::AppendMesh(g.type == model::GeometryType::kMesh ? LinkMeshPart(g) : model::MakeGeometryMesh(g),
-                        &meshes[static_cast<std::size_t>(l)]);
+      if (g.type != model::GeometryType::kMesh) model::AppendMesh(model::MakeGeometryMesh(g), &meshes[i]);
   }
   return meshes;
+}
+
+model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree,
+                                             const std::vector<model::TriangleMesh>& mesh_files_L) {
+  const std::vector<deform::DeformationVoxel> materials = LinkMaterials(scenario, tree, "BuildRobotBodies");
+  const double resolution = scenario.robot.resolution;
+  std::vector<std::shared_ptr<const deform::PointBody>> bodies;
+  for (const model::Link& link : tree.links()) {
+    const std::size_t l = bodies.size();
+    const deform::DeformationVoxel material = materials[l];
+    // The link's mesh files are one merged link-frame mesh (one lattice, no double points);
+    // primitives are sampled on the same lattice and appended.
+    std::vector<deform::MaterialShape> shapes;
+    for (const model::CollisionGeometry& g : link.collisions) {
+      if (g.type == model::GeometryType::kMesh) continue;
+      deform::MaterialShape s;
+      s.name = link.name + "/" + g.name;
+      s.kind = g.type == model::GeometryType::kBox        ? deform::ShapeKind::kBox
+               : g.type == model::GeometryType::kCylinder ? deform::ShapeKind::kCylinder
+                                                          : deform::ShapeKind::kSphere;
+      s.pose = g.X_LG;
+      s.size = g.size;
+      s.radius = g.radius;
+      s.length = g.length;
+      s.material = material;
+      shapes.push_back(s);
+    }
+    std::vector<Eigen::Vector3d> points;
+    std::vector<deform::DeformationVoxel> voxels;
+    auto append = [&](const deform::PointBody& b) {
+      for (int i = 0; i < b.size(); ++i) {
+        points.push_back(b.point(i));
+        voxels.push_back(material);
+      }
+    };
+    if (mesh_files_L[l].num_triangles() > 0) append(model::SampleMeshBody(mesh_files_L[l], resolution, material));
+    if (!shapes.empty()) append(deform::PointBody::FromShapes(shapes, resolution));
+    bodies.push_back(points.empty() ? nullptr : std::make_shared<const deform::PointBody>(points, voxels));
+  }
+  return model::ArticulatedPointBody(tree, std::move(bodies));
+}
+
+}  // namespace internal
+
+std::vector<model::TriangleMesh> LoadLinkCollisionMeshes(const RobotScenario& scenario,
+                                                         const model::KinematicTree& tree) {
+  return internal::LinkCollisionMeshes(scenario, tree, internal::LoadLinkMeshFiles(tree));
+}
+
+model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree) {
+  return internal::BuildRobotBodies(scenario, tree, internal::LoadLinkMeshFiles(tree));
 }
 
 std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildRobotEnvironment(const RobotScenario& scenario) {
@@ -240,48 +300,6 @@ model::TriangleMesh BuildRigidEnvironmentMesh(const RobotScenario& scenario) {
     model::AppendMesh(model::MakeShapeMesh(shape), &mesh_W);
   }
   return mesh_W;
-}
-
-model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree) {
-  const std::vector<deform::DeformationVoxel> materials = LinkMaterials(scenario, tree, "BuildRobotBodies");
-  const double resolution = scenario.robot.resolution;
-  std::vector<std::shared_ptr<const deform::PointBody>> bodies;
-  for (const model::Link& link : tree.links()) {
-    const deform::DeformationVoxel material = materials[bodies.size()];
-    // Meshes are merged into one link-frame mesh (one lattice, no double points); primitives
-    // are sampled on the same lattice and appended.
-    model::TriangleMesh mesh_L;
-    std::vector<deform::MaterialShape> shapes;
-    for (const model::CollisionGeometry& g : link.collisions) {
-      if (g.type == model::GeometryType::kMesh) {
-        model::AppendMesh(LinkMeshPart(g), &mesh_L);
-        continue;
-      }
-      deform::MaterialShape s;
-      s.name = link.name + "/" + g.name;
-      s.kind = g.type == model::GeometryType::kBox        ? deform::ShapeKind::kBox
-               : g.type == model::GeometryType::kCylinder ? deform::ShapeKind::kCylinder
-                                                          : deform::ShapeKind::kSphere;
-      s.pose = g.X_LG;
-      s.size = g.size;
-      s.radius = g.radius;
-      s.length = g.length;
-      s.material = material;
-      shapes.push_back(s);
-    }
-    std::vector<Eigen::Vector3d> points;
-    std::vector<deform::DeformationVoxel> voxels;
-    auto append = [&](const deform::PointBody& b) {
-      for (int i = 0; i < b.size(); ++i) {
-        points.push_back(b.point(i));
-        voxels.push_back(material);
-      }
-    };
-    if (mesh_L.num_triangles() > 0) append(model::SampleMeshBody(mesh_L, resolution, material));
-    if (!shapes.empty()) append(deform::PointBody::FromShapes(shapes, resolution));
-    bodies.push_back(points.empty() ? nullptr : std::make_shared<const deform::PointBody>(points, voxels));
-  }
-  return model::ArticulatedPointBody(tree, std::move(bodies));
 }
 
 }  // namespace pliant::io

@@ -261,32 +261,75 @@ void CheckBodyLattice(const IniSection& body_section, const ScenarioBody& b, std
   CheckCells(blame, count, max_bytes, "the body lattice");
 }
 
-// A [pliant.box.*] or [pliant.cylinder.*] section as an environment shape; nullopt for others.
-std::optional<deform::MaterialShape> ReadEnvironmentShape(const IniSection& s, const MaterialMap& materials) {
-  if (StartsWith(s.name(), kBoxPrefix)) return ReadShape(s, kBoxPrefix, deform::ShapeKind::kBox, materials);
-  if (StartsWith(s.name(), kCylinderPrefix))
-    return ReadShape(s, kCylinderPrefix, deform::ShapeKind::kCylinder, materials);
-  return std::nullopt;
-}
-
 }  // namespace
 
 namespace internal {
 
-void ReadEnvironmentSections(const IniFile& ini, Scenario* scenario) {
+void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenario,
+                        std::vector<const IniSection*>* shape_sections) {
+  const bool robot = kind == ScenarioKind::kRobot;
   MaterialMap materials;
   ReadMaterials(ini, scenario, &materials);
-  scenario->grid = ReadGrid(ini.GetSection("pliant.grid"));
+  if (!robot) scenario->meshes = ReadMeshes(ini, scenario->problem, materials);
+
+  const IniSection* grid = ini.FindSection("pliant.grid");
+  if (grid != nullptr) scenario->grid = ReadGrid(*grid);
+  else if (robot || scenario->problem.world.empty())
+    throw ConfigError(ini.name() + ": missing required section [pliant.grid]" +
+                          (robot ? std::string() : std::string(" (or a mesh 'world' in [problem])")),
+                      ini.name(), 0);
+  const std::size_t max_bytes = scenario->grid ? scenario->grid->max_memory_bytes
+                                               : static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;
+
+  const IniSection* body = ini.FindSection("pliant.body");
+  if (body != nullptr && !robot) scenario->body = ReadBodySection(*body);
+
+  // Every other [pliant.*] section, in file order: shapes, or an error naming what is known.
   for (const IniSection* s : ini.SectionsWithPrefix("pliant.")) {
-    if (std::optional<deform::MaterialShape> shape = ReadEnvironmentShape(*s, materials))
-      scenario->environment_shapes.push_back(std::move(*shape));
+    const std::string& name = s->name();
+    if (name == "pliant.grid" || StartsWith(name, kMaterialPrefix)) continue;
+    if (robot && name == "pliant.robot") continue;  // the caller's
+    const bool body_section = name == "pliant.body" || StartsWith(name, "pliant.body.");
+    const bool mesh_section = name == "pliant.mesh" || StartsWith(name, "pliant.mesh.");
+    if (robot && (body_section || mesh_section))
+      s->Fail("is not used by robot scenarios: the arm's links are the body ([pliant.robot])");
+    if (name == "pliant.body" || mesh_section) continue;  // ReadBodySection, internal::ReadMeshes
+    if (StartsWith(name, kBodyBoxPrefix) || StartsWith(name, kBodyCylinderPrefix)) {
+      if (!scenario->body) s->Fail("is a body shape, but the file has no [pliant.body] section");
+      const bool box = StartsWith(name, kBodyBoxPrefix);
+      scenario->body->shapes.push_back(ReadShape(*s, box ? kBodyBoxPrefix : kBodyCylinderPrefix,
+                                                 box ? deform::ShapeKind::kBox : deform::ShapeKind::kCylinder,
+                                                 materials));
+    } else if (StartsWith(name, kBoxPrefix) || StartsWith(name, kCylinderPrefix)) {
+      const bool box = StartsWith(name, kBoxPrefix);
+      scenario->environment_shapes.push_back(ReadShape(*s, box ? kBoxPrefix : kCylinderPrefix,
+                                                       box ? deform::ShapeKind::kBox : deform::ShapeKind::kCylinder,
+                                                       materials));
+      if (shape_sections != nullptr) shape_sections->push_back(s);
+    } else {
+      throw ConfigError(ini.name() + ":" + std::to_string(s->line()) + ": unknown section [" + name + "] (known: " +
+                            (robot ? "pliant.robot, pliant.grid, pliant.material.NAME, pliant.box.NAME, "
+                                     "pliant.cylinder.NAME)"
+                                   : "pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
+                                     "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
+                                     "pliant.mesh.NODE)"),
+                        ini.name(), s->line());
+    }
+  }
+  if (robot) return;
+  if (body != nullptr) {
+    if (scenario->body->shapes.empty())
+      body->Fail("needs at least one [pliant.body.box.NAME] or [pliant.body.cylinder.NAME] section");
+    CheckBodyLattice(*body, *scenario->body, max_bytes);
+  } else if (scenario->problem.robot.empty()) {
+    throw ConfigError(ini.name() + ": missing required section [pliant.body] (or a mesh 'robot' in [problem])",
+                      ini.name(), 0);
   }
 }
 
 }  // namespace internal
 
 // ---------------------------------------------------------------------------------- public
-
 
 Eigen::Isometry3d ScenarioPose::ToIsometry() const {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -300,51 +343,7 @@ Scenario ReadScenario(const IniFile& ini) {
   scenario.source = ini.name();
   scenario.problem = internal::ReadProblem(ini.GetSection("problem"));
   if (scenario.problem.name.empty()) scenario.problem.name = std::filesystem::path(ini.name()).stem().string();
-
-  MaterialMap materials;
-  ReadMaterials(ini, &scenario, &materials);
-  scenario.meshes = internal::ReadMeshes(ini, scenario.problem, materials);
-
-  const IniSection* grid = ini.FindSection("pliant.grid");
-  if (grid != nullptr) scenario.grid = ReadGrid(*grid);
-  else if (scenario.problem.world.empty())
-    throw ConfigError(ini.name() + ": missing required section [pliant.grid] (or a mesh 'world' in [problem])",
-                      ini.name(), 0);
-  const std::size_t max_bytes = scenario.grid ? scenario.grid->max_memory_bytes
-                                              : static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;
-
-  const IniSection* body = ini.FindSection("pliant.body");
-  if (body != nullptr) scenario.body = ReadBodySection(*body);
-
-  // Shapes and anything else under pliant.*, in file order.
-  for (const IniSection* s : ini.SectionsWithPrefix("pliant.")) {
-    const std::string& name = s->name();
-    if (name == "pliant.grid" || name == "pliant.body" || StartsWith(name, kMaterialPrefix)) continue;
-    if (name == "pliant.mesh" || StartsWith(name, "pliant.mesh.")) continue;  // internal::ReadMeshes
-    if (StartsWith(name, kBodyBoxPrefix) || StartsWith(name, kBodyCylinderPrefix)) {
-      if (!scenario.body) s->Fail("is a body shape, but the file has no [pliant.body] section");
-      const bool box = StartsWith(name, kBodyBoxPrefix);
-      scenario.body->shapes.push_back(ReadShape(*s, box ? kBodyBoxPrefix : kBodyCylinderPrefix,
-                                                box ? deform::ShapeKind::kBox : deform::ShapeKind::kCylinder,
-                                                materials));
-    } else if (std::optional<deform::MaterialShape> shape = ReadEnvironmentShape(*s, materials)) {
-      scenario.environment_shapes.push_back(std::move(*shape));
-    } else {
-      throw ConfigError(ini.name() + ":" + std::to_string(s->line()) + ": unknown section [" + name +
-                            "] (known: pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
-                            "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
-                            "pliant.mesh.NODE)",
-                        ini.name(), s->line());
-    }
-  }
-  if (body != nullptr) {
-    if (scenario.body->shapes.empty())
-      body->Fail("needs at least one [pliant.body.box.NAME] or [pliant.body.cylinder.NAME] section");
-    CheckBodyLattice(*body, *scenario.body, max_bytes);
-  } else if (scenario.problem.robot.empty()) {
-    throw ConfigError(ini.name() + ": missing required section [pliant.body] (or a mesh 'robot' in [problem])",
-                      ini.name(), 0);
-  }
+  internal::ReadPliantSections(ini, internal::ScenarioKind::kRigidBody, &scenario);
   return scenario;
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -35,11 +36,16 @@ inline Eigen::Matrix3d RollPitchYaw(const Eigen::Vector3d& rpy) {
       .toRotationMatrix();
 }
 
-/// Reads the environment part of a scenario file into `scenario` (scenario.cc): the materials,
-/// `[pliant.grid]` (required) and the environment shapes (`[pliant.box.*]`, `[pliant.cylinder.*]`)
-/// in file order, with the checks of ReadScenario. Other sections are left unconsumed for the
-/// caller. Shared by robot scenarios. @throws ConfigError.
-void ReadEnvironmentSections(const IniFile& ini, Scenario* scenario);
+/// Which scenario a file describes: a rigid body (io/scenario.h) or a robot (io/robot_scenario.h).
+enum class ScenarioKind { kRigidBody, kRobot };
+
+/// The one reader of the `[pliant.*]` sections (scenario.cc), in a single walk in file order:
+/// materials, `[pliant.grid]`, environment shapes and, for kRigidBody, the body, its shapes and
+/// the meshes (scenario->problem must be read first). kRobot leaves `[pliant.robot]` to the
+/// caller and rejects body and mesh sections. `shape_sections`, if given, receives the section
+/// of every environment shape, in the order of scenario->environment_shapes. @throws ConfigError.
+void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenario,
+                        std::vector<const IniSection*>* shape_sections = nullptr);
 
 /// Reads the [problem] section (scenario_problem.cc). @throws ConfigError.
 ScenarioProblem ReadProblem(const IniSection& section);

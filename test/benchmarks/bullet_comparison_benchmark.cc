@@ -25,7 +25,7 @@
 
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/planner_registry.h>
-#include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/app/scenario_problem.h>
 
 #include "bullet_soft_cube.h"
 #include "paired_timer.h"
@@ -226,16 +226,17 @@ std::optional<PathSpec> PlannedPath(const Options& o) {
   ompl::RNG::setSeed(o.seed);  // before any OMPL RNG exists
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const io::Scenario scenario = io::LoadScenario(o.scenario);
-  ompl_bridge::ProblemOptions options;
+  app::ProblemOptions options;
   options.planner_name = "bitrrt";
-  const ompl_bridge::DeformationProblem problem = ompl_bridge::MakeDeformationProblem(scenario, options);
+  const app::DeformationProblem problem = app::MakeDeformationProblem(scenario, options);
   problem.setup->setPlanner(ompl_bridge::PlannerRegistry::Default().Allocate("bitrrt", problem.setup->getSpaceInformation()));
   problem.setup->setup();
   if (!problem.setup->solve(o.plan_time) || !problem.setup->haveExactSolutionPath()) return std::nullopt;
-  const ompl_bridge::PathReport report = ompl_bridge::EvaluatePath(problem, problem.setup->getSolutionPath());
+  const ompl_bridge::PathReport report = app::EvaluatePath(problem, problem.setup->getSolutionPath());
+  const std::vector<Eigen::Isometry3d> poses = problem.Poses(report.configurations);
   char name[64];
-  std::snprintf(name, sizeof(name), "BiTRRT seed %u (%zu states)", o.seed, report.poses.size());
-  return PathSpec{name, false, report.poses};
+  std::snprintf(name, sizeof(name), "BiTRRT seed %u (%zu states)", o.seed, poses.size());
+  return PathSpec{name, false, poses};
 }
 
 // ---- running ----------------------------------------------------------------------------

@@ -22,7 +22,7 @@
 #include <pliant/collision/mesh_collision_checker.h>
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/planner_registry.h>
-#include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/app/scenario_problem.h>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -37,12 +37,12 @@ struct Tally {
   double seconds = 0.0;
 };
 
-Tally RunAll(const io::Scenario& scenario, ompl_bridge::RigidCheck check, int runs, double time_limit,
+Tally RunAll(const io::Scenario& scenario, app::RigidCheck check, int runs, double time_limit,
              const std::string& planner, const collision::MeshCollisionChecker& exact) {
-  ompl_bridge::ProblemOptions options;
+  app::ProblemOptions options;
   options.planner_name = planner;
   options.rigid_check = check;
-  const ompl_bridge::DeformationProblem problem = ompl_bridge::MakeDeformationProblem(scenario, options);
+  const app::DeformationProblem problem = app::MakeDeformationProblem(scenario, options);
   Tally tally;
   for (int run = 0; run < runs; ++run) {
     problem.setup->clear();
@@ -53,13 +53,14 @@ Tally RunAll(const io::Scenario& scenario, ompl_bridge::RigidCheck check, int ru
     if (status != ob::PlannerStatus::EXACT_SOLUTION) continue;
     ++tally.solved;
     og::PathGeometric path = problem.setup->getSolutionPath();
-    const ompl_bridge::PathReport report = ompl_bridge::EvaluatePath(problem, path);
+    const ompl_bridge::PathReport report = app::EvaluatePath(problem, path);
+    const std::vector<Eigen::Isometry3d> poses = problem.Poses(report.configurations);
     double depth = 0.0;
     bool collides = false;
     // EvaluatePath's samples move no body point more than one cell; subdivide each 8 times.
-    for (std::size_t i = 0; i + 1 < report.poses.size(); ++i) {
-      const Eigen::Isometry3d& a = report.poses[i];
-      const Eigen::Isometry3d& b = report.poses[i + 1];
+    for (std::size_t i = 0; i + 1 < poses.size(); ++i) {
+      const Eigen::Isometry3d& a = poses[i];
+      const Eigen::Isometry3d& b = poses[i + 1];
       const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
       for (int k = 0; k < 8; ++k) {
         const double t = k / 8.0;
@@ -103,12 +104,12 @@ int main(int argc, char** argv) {
     const io::Scenario scenario = io::LoadOmplAppProblem(cfg.string());
     const io::ScenarioMeshData meshes = io::LoadScenarioMeshes(scenario);
     const collision::MeshCollisionChecker exact(meshes.robot_B, meshes.rigid_world_W);
-    ompl_bridge::ProblemOptions probe;
-    probe.rigid_check = ompl_bridge::RigidCheck::kVoxel;
+    app::ProblemOptions probe;
+    probe.rigid_check = app::RigidCheck::kVoxel;
     const double resolution =
-        ompl_bridge::MakeDeformationProblem(scenario, probe).model->environment().geometry().resolution();
-    const Tally voxel = RunAll(scenario, ompl_bridge::RigidCheck::kVoxel, runs, time_limit, planner, exact);
-    const Tally fcl = RunAll(scenario, ompl_bridge::RigidCheck::kExact, runs, time_limit, planner, exact);
+        app::MakeDeformationProblem(scenario, probe).model->environment().geometry().resolution();
+    const Tally voxel = RunAll(scenario, app::RigidCheck::kVoxel, runs, time_limit, planner, exact);
+    const Tally fcl = RunAll(scenario, app::RigidCheck::kExact, runs, time_limit, planner, exact);
     std::printf("| %s | %.3g | %d/%d | %d/%d | %.2f | %.2f | %d | %.3g | %.3g |\n", name, resolution, voxel.solved,
                 runs, fcl.solved, runs, voxel.seconds / runs, fcl.seconds / runs, voxel.fcl_colliding_paths,
                 voxel.max_depth, std::sqrt(3.0) * resolution);

@@ -5,7 +5,7 @@
 /// objective (ObjectiveKind::kWork), the same parameters (goal bias from the command line, OMPL's
 /// defaults otherwise), runs interleaved (T-RRT run i, GradienT-RRT run i) so that machine noise
 /// falls on both. Per planner: solved count, time quartiles, and quartiles of the path's work
-/// cost and per-state deformation cost (EvaluateRobotPath), plus the number of distinct paths
+/// cost and per-state deformation cost (EvaluatePath), plus the number of distinct paths
 /// (so that "the same cost" is not one path found twice). Not a Google Benchmark: planning runs
 /// are seconds long. docs/benchmarks.md has the figures.
 ///
@@ -24,7 +24,7 @@
 
 #include <pliant/io/robot_scenario.h>
 #include <pliant/ompl_bridge/planner_registry.h>
-#include <pliant/ompl_bridge/robot_problem.h>
+#include <pliant/app/robot_problem.h>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -71,9 +71,9 @@ int main(int argc, char** argv) {
   const io::RobotScenario scenario =
       io::LoadRobotScenario(std::string(PLIANT_SOURCE_DATA_DIR) + "/scenarios/panda_soft_reach.cfg",
                             {"pliant.robot:data_dir=" + std::string(PLIANT_SHARED_DATA_DIR)});
-  ompl_bridge::ProblemOptions options;
+  app::ProblemOptions options;
   options.objective = ompl_bridge::ObjectiveKind::kWork;
-  const ompl_bridge::RobotProblem problem = ompl_bridge::MakeRobotProblem(scenario, options);
+  const app::RobotProblem problem = app::MakeRobotProblem(scenario, options);
   const std::vector<std::string> planners{"trrt", "gradienttrrt"};
   std::map<std::string, Runs> results;
   for (int run = 0; run < runs; ++run) {
@@ -87,14 +87,14 @@ int main(int argc, char** argv) {
       r.seconds.push_back(setup.getLastPlanComputationTime());
       if (status != ob::PlannerStatus::EXACT_SOLUTION) continue;
       const og::PathGeometric& path = setup.getSolutionPath();
-      const ompl_bridge::RobotPathReport report = ompl_bridge::EvaluateRobotPath(problem, path);
+      const ompl_bridge::PathReport report = app::EvaluatePath(problem, path);
       if (!report.feasible) {
         std::printf("run %d %s: the returned path is not valid when re-checked\n", run, name.c_str());
         continue;
       }
       ++r.solved;
       r.work.push_back(path.cost(setup.getOptimizationObjective()).value());
-      r.deformation.push_back(report.deformation_cost);
+      r.deformation.push_back(report.deformation_cost_per_state);
       r.distinct.insert(std::llround(report.length * 1e6));
     }
     std::fprintf(stderr, "\r%d/%d runs", run + 1, runs);

@@ -44,6 +44,24 @@ TEST(PliantCli, JsonOutputIsExactlyOneObjectWithTheDocumentedKeys) {
   EXPECT_GE(j["states"].get<int>(), 2);
 }
 
+TEST(PliantCli, RobotPlanJsonHasTheSameReportKeysAsRigidPlans) {
+  const CliRun run =
+      RunPliant("plan " + std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg" + " --planner rrtconnect --seed 2 --time 10 --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  for (const char* key : {"scenario", "robot", "planner", "objective", "p", "seed", "time_limit_s", "status", "solved",
+                          "exact", "time_s", "states", "length", "deformation_cost", "deformation_cost_per_state",
+                          "max_state_cost", "path_feasible"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_EQ(j["robot"], "folding_arm");
+  EXPECT_TRUE(j["path_feasible"].get<bool>());
+  // Swept once charges each cell a link point enters once; per state charges it at every sample.
+  EXPECT_LE(j["deformation_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9);
+  EXPECT_GE(j["deformation_cost"].get<double>(), 0.0);
+  EXPECT_LE(j["max_state_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9);
+}
+
 TEST(PliantCli, OutWritesCsvSvgAndPly) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pliant_cli_test_out";
   std::filesystem::remove_all(dir);

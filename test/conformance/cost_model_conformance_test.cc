@@ -36,13 +36,14 @@
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
-#include <pliant/ompl_bridge/robot_problem.h>
+#include <pliant/app/robot_problem.h>
 
 #include "pliant_test/test_data.h"
 #include "support/test_meshes.h"
 #include "support/test_scenes.h"
 
 namespace pliant::ompl_bridge {
+using namespace app;  // scenario files in, OMPL problems out
 namespace {
 
 namespace ob = ompl::base;

@@ -10,23 +10,19 @@ foreach(name
     stock_planners_test
     route_test
     threads_test
-    scenario_problem_test
     deformation_astar_planner_test)
   pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
 endforeach()
 
 # GradienT-RRT planner.
-pliant_add_test(ompl_bridge_gradient_trrt_planner_test gradient_trrt_planner_test.cc LIBS pliant::ompl)
+pliant_add_test(ompl_bridge_gradient_trrt_planner_test gradient_trrt_planner_test.cc LIBS pliant::app)
 
 # Joint space of a kinematic tree.
 pliant_add_test(ompl_bridge_joint_space_test joint_space_test.cc LIBS pliant::ompl)
 
-# The Panda soft-reach robot scenario (shared data; skips when absent).
-pliant_add_test(ompl_bridge_robot_problem_test robot_problem_test.cc LIBS pliant::ompl)
-
 # The deformable OMPL.app Easy variant: paths trade deformation for length as p falls (shared
 # data; skips when absent).
-pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS pliant::ompl pliant::io)
+pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS pliant::app)
 
 # Exact rigid checks of articulated robots (self-collision, rigid shapes) through the checker.
-pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS pliant::ompl)
+pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS pliant::app)

@@ -22,11 +22,12 @@
 
 #include <pliant/io/benchmark_config.h>
 #include <pliant/ompl_bridge/planner_registry.h>
-#include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/app/scenario_problem.h>
 
 #include "pliant_test/test_data.h"
 
 namespace pliant::ompl_bridge {
+using namespace app;  // scenario files in, OMPL problems out
 namespace {
 
 namespace ob = ompl::base;
@@ -128,13 +129,14 @@ PlanRun Plan(const io::Scenario& scenario, double p, unsigned max_iterations, co
   if (!run.exact) return run;
   const PathReport report = EvaluatePath(problem, setup.getSolutionPath());
   EXPECT_TRUE(report.feasible);
+  const std::vector<Eigen::Isometry3d> poses = problem.Poses(report.configurations);
   run.length = report.length;
   run.deformation = report.deformation_cost;
   const double z = wall.wall.center().z();
-  for (std::size_t k = 0; k + 1 < report.poses.size(); ++k) {
-    const double za = report.poses[k].translation().z(), zb = report.poses[k + 1].translation().z();
+  for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
+    const double za = poses[k].translation().z(), zb = poses[k + 1].translation().z();
     if ((za - z) * (zb - z) > 0.0 || za == zb) continue;
-    const Eigen::Isometry3d& nearest = std::abs(za - z) <= std::abs(zb - z) ? report.poses[k] : report.poses[k + 1];
+    const Eigen::Isometry3d& nearest = std::abs(za - z) <= std::abs(zb - z) ? poses[k] : poses[k + 1];
     run.crossings.push_back(Classify(problem.model->body(), nearest, wall));
   }
   return run;

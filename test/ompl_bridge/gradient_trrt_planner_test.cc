@@ -19,12 +19,14 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <ompl_bridge/planning_fixture.h>
+#include <pliant/app.h>
 #include <pliant/ompl_bridge.h>
 #include <support/expect_throws_message.h>
 
 #include "pliant_test/test_data.h"
 
 namespace pliant::ompl_bridge {
+using namespace app;  // scenario files in, OMPL problems out
 namespace {
 
 namespace ob = ompl::base;

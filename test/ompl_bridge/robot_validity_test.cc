@@ -15,12 +15,13 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <pliant/ompl_bridge/robot_problem.h>
+#include <pliant/app/robot_problem.h>
 
 #include "pliant_test/test_data.h"
 #include "support/expect_throws_message.h"
 
 namespace pliant::ompl_bridge {
+using namespace app;  // scenario files in, OMPL problems out
 namespace {
 
 namespace ob = ompl::base;
@@ -97,7 +98,7 @@ TEST(RobotValidity, RrtConnectNeverReturnsASelfCollidingPath) {
     ASSERT_TRUE(setup.haveExactSolutionPath());
     for (bool simplified : {false, true}) {
       if (simplified) setup.simplifySolution();
-      const RobotPathReport report = EvaluateRobotPath(p, setup.getSolutionPath());
+      const PathReport report = EvaluatePath(p, setup.getSolutionPath());
       EXPECT_TRUE(report.feasible);
       ASSERT_GT(report.configurations.size(), 2u);
       int colliding = 0;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include <pliant/ompl_bridge/scenario_problem.h>
+#include <pliant/app/scenario_problem.h>
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
@@ -11,7 +11,8 @@
 
 #include "pliant_test/test_data.h"
 
-namespace pliant::ompl_bridge {
+namespace pliant::app {
+using namespace ompl_bridge;
 namespace {
 
 namespace og = ompl::geometric;
@@ -48,8 +49,9 @@ TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
     EXPECT_LE(report.deformation_cost, report.deformation_cost_per_state + 1e-9);
     // Samples are dense: consecutive poses move no point more than one cell.
     const double r = problem.model->environment().geometry().resolution();
-    for (std::size_t k = 1; k < report.poses.size(); ++k)
-      EXPECT_LE((report.poses[k].translation() - report.poses[k - 1].translation()).norm(), r + 1e-9);
+    const std::vector<Eigen::Isometry3d> poses = problem.Poses(report.configurations);
+    for (std::size_t k = 1; k < poses.size(); ++k)
+      EXPECT_LE((poses[k].translation() - poses[k - 1].translation()).norm(), r + 1e-9);
   }
 }
 
@@ -90,4 +92,4 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
 }
 
 }  // namespace
-}  // namespace pliant::ompl_bridge
+}  // namespace pliant::app

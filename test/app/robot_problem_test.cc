@@ -5,7 +5,7 @@
 /// motion validator holds, the exact self-collision and table checks accept the start and goal
 /// and reject a folded arm, and stock RRTConnect and T-RRT solve it with re-validated paths.
 /// Needs the shared example-robot-data (PLIANT_SHARED_DATA_DIR); skips when absent.
-#include <pliant/ompl_bridge/robot_problem.h>
+#include <pliant/app/robot_problem.h>
 
 #include <algorithm>
 #include <fstream>
@@ -24,7 +24,8 @@
 
 #include "pliant_test/test_data.h"
 
-namespace pliant::ompl_bridge {
+namespace pliant::app {
+using namespace ompl_bridge;
 namespace {
 
 namespace ob = ompl::base;
@@ -164,11 +165,13 @@ void ExpectSolves(const RobotProblem& p, const std::string& planner,
   ASSERT_TRUE(setup.haveExactSolutionPath())
       << planner << ": " << status.asString() << " after " << data.numVertices() << " vertices, difference "
       << setup.getProblemDefinition()->getSolutionDifference();
-  const RobotPathReport report = EvaluateRobotPath(p, setup.getSolutionPath());
+  const PathReport report = EvaluatePath(p, setup.getSolutionPath());
   EXPECT_TRUE(report.feasible) << planner;
   EXPECT_GT(report.configurations.size(), report.states);
   EXPECT_GT(report.max_state_cost, 0.0) << planner << ": the goal is inside the soft block";
   EXPECT_GT(report.deformation_cost, 0.0);
+  // Each cell charged once over the path never exceeds charging it at every sample.
+  EXPECT_LE(report.deformation_cost, report.deformation_cost_per_state + 1e-9);
 }
 
 TEST_F(PandaSoftReach, StockRrtConnectSolvesThroughTheChecker) { ExpectSolves(Make("rrtconnect"), "rrtconnect"); }
@@ -193,4 +196,4 @@ TEST_F(PandaSoftReach, GradientTrrtSolvesThroughTheSeam) {
 }
 
 }  // namespace
-}  // namespace pliant::ompl_bridge
+}  // namespace pliant::app

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Which deformation objective a problem installs, chosen by name (`pliant plan --objective`,
+/// `[benchmark] pliant.objective`) and built over the cost-model seam for any robot.
+#pragma once
+
+#include <string>
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <pliant/deform/path_cost.h>
+#include <pliant/ompl_bridge/state_cost_model.h>
+
+namespace pliant::ompl_bridge {
+
+/// Which optimization objective the problem installs.
+enum class ObjectiveKind {
+  kAuto,      ///< kWork for the T-RRT family (trrt, bitrrt, lbtrrt, gradienttrrt), kWeighted otherwise.
+  kWeighted,  ///< WeightedDeformationObjective: (1−p)·length + p·deformation.
+  kWork,      ///< DeformationWorkObjective (T-RRT compatible).
+  kIntegral,  ///< DeformationIntegralObjective (∫ c ds).
+};
+
+/// "auto", "weighted", "work", "integral". @throws ArgumentError otherwise.
+ObjectiveKind ParseObjectiveKind(const std::string& name);
+/// Inverse of ParseObjectiveKind.
+std::string ToString(ObjectiveKind kind);
+/// kAuto resolved for a planner name.
+ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_name);
+
+/// The objective of a problem.
+struct ObjectiveOptions {
+  ObjectiveKind objective = ObjectiveKind::kAuto;  ///< Resolved against `planner_name`.
+  std::string planner_name;                        ///< Only used to resolve kAuto.
+  double p = 0.5;                                  ///< Pareto weight of kWeighted, in [0, 1].
+  deform::PathCostVariant variant = deform::PathCostVariant::kSweptOnce;  ///< Deformation term of kWeighted.
+};
+
+/// Deformation objective of `kind` (not kAuto) over `cost` (rigid bodies and arms alike).
+/// @throws ArgumentError for kAuto or p outside [0, 1].
+ompl::base::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind,
+                                                              const ompl::base::SpaceInformationPtr& si,
+                                                              const StateCostModel& cost, double p,
+                                                              deform::PathCostVariant variant);
+
+}  // namespace pliant::ompl_bridge

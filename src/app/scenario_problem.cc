@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Implementation of scenario_problem.h.
+#include <pliant/app/scenario_problem.h>
+
+#include <sstream>
+
+#include <pliant/collision/mesh_collision_checker.h>
+#include <pliant/io/scenario_assets.h>
+#include <pliant/model/rigid_body_cost_model.h>
+#include <pliant/ompl_bridge/planning_query.h>
+
+namespace og = ompl::geometric;
+
+namespace pliant::app {
+namespace {
+
+// Why the body at X_WB is infeasible: its rigid-rigid and out-of-grid points.
+std::string DescribeInfeasibleBody(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X_WB) {
+  int rigid = 0, outside = 0;
+  for (const deform::PointContact& c : model.ComputeContacts(X_WB)) {
+    outside += c.out_of_bounds ? 1 : 0;
+    rigid += (!c.out_of_bounds && !c.cost) ? 1 : 0;
+  }
+  std::ostringstream os;
+  os << "body at (" << X_WB.translation().transpose() << "): " << rigid << " rigid-rigid points, " << outside
+     << " points outside the grid (policy " << deform::ToString(model.params().out_of_bounds) << ")";
+  return os.str();
+}
+
+}  // namespace
+
+ompl_bridge::StateCostModel DeformationProblem::checked() const {
+  return hybrid ? ompl_bridge::StateCostModel(hybrid, map) : cost();
+}
+
+ompl_bridge::StateCostModel DeformationProblem::cost() const { return ompl_bridge::StateCostModel(model, map); }
+
+std::vector<Eigen::Isometry3d> DeformationProblem::Poses(const std::vector<Eigen::VectorXd>& configurations) const {
+  std::vector<Eigen::Isometry3d> poses;
+  poses.reserve(configurations.size());
+  for (const Eigen::VectorXd& q : configurations) poses.push_back(map.pose_map().ToPose(q));
+  return poses;
+}
+
+DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options) {
+  const io::ScenarioProblem& problem = scenario.problem;
+  const bool exact = !problem.robot.empty() && !problem.world.empty() && options.rigid_check == RigidCheck::kExact;
+  const io::ScenarioAssets assets = io::LoadScenarioAssets(scenario, !exact);
+  deform::DeformationCostModelParams params;
+  params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
+
+  DeformationProblem result{
+      std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params),
+      ompl_bridge::RigidBodyStateMap(problem.state_space,
+                                     problem.state_space == model::RigidBodySpace::kSE2 ? problem.start.position.z()
+                                                                                        : 0.0),
+      nullptr, ompl_bridge::ResolveObjective(options.objective, options.planner_name), nullptr};
+  if (exact)
+    result.hybrid = std::make_shared<const collision::HybridCostModel>(
+        std::make_shared<const model::RigidBodyCostModel>(result.model, result.map.pose_map()),
+        std::make_shared<const collision::MeshCollisionChecker>(assets.meshes->robot_B, assets.meshes->rigid_world_W));
+
+  ompl_bridge::PlanningQuery query(scenario.source,
+                                   ompl_bridge::MakeRigidBodyStateSpace(problem.state_space, assets.volume),
+                                   result.checked(), result.cost());
+  query.start = result.map.pose_map().FromPose(problem.start.ToIsometry());
+  query.goal = result.map.pose_map().FromPose(problem.goal.ToIsometry());
+  query.threshold = problem.threshold;
+  query.space_params = problem.ompl_context;
+  query.bounds_name = "the planning volume";
+  query.explain_invalid = [&](const Eigen::VectorXd& q) {
+    const Eigen::Isometry3d X_WB = result.map.pose_map().ToPose(q);
+    if (result.hybrid && result.hybrid->Collides(q)) return "is in collision: " + result.hybrid->DescribeCollision(q);
+    return "is infeasible: " + DescribeInfeasibleBody(*result.model, X_WB);
+  };
+  result.setup = ompl_bridge::MakeSimpleSetup(query, options);
+  return result;
+}
+
+ompl_bridge::PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometric& path) {
+  return ompl_bridge::EvaluatePath(problem.setup->getSpaceInformation(), problem.checked(), problem.cost(), path);
+}
+
+}  // namespace pliant::app

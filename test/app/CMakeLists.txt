@@ -1,0 +1,5 @@
+# Tests of the app layer: scenario files in, OMPL problems out.
+# Rigid-body scenarios: objectives, path reports, bad input.
+pliant_add_test(app_scenario_problem_test scenario_problem_test.cc LIBS pliant::app)
+# The Panda soft-reach robot scenario (shared data; skips when absent).
+pliant_add_test(app_robot_problem_test robot_problem_test.cc LIBS pliant::app)
