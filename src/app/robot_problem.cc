@@ -45,23 +45,26 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
   query.start_name = "start.q";
   query.goal_name = "goal.q";
   query.bounds_name = "the joint limits of '" + problem.tree->name() + "'";
-  query.explain_invalid = [&](const Eigen::VectorXd& q) -> std::string {
-    if (problem.rigid) {
-      model::KinematicData data(*problem.tree);
-      model::ForwardKinematics(*problem.tree, q, &data);
-      if (const std::optional<collision::LinkCollision> c = problem.rigid->FindCollision(data.X_WL))
-        return "is in collision: " + c->link_name + " touches " + c->other_name +
-               (c->other == collision::LinkCollision::kEnvironment
-                    ? " (exact check of the rigid shapes)"
-                    : " (exact self-collision check; if these links may touch, list them in [pliant.robot] "
-                      "self_collision.ignore)");
-    }
-    return "is deformation-infeasible (rigid contact or outside the grid)";
-  };
+  query.check_start_and_goal = options.check_start_and_goal;
+  query.explain_invalid = [&problem](const Eigen::VectorXd& q) { return problem.ExplainInvalid(q); };
   ompl_bridge::ObjectiveOptions objective = options;
   objective.variant = deform::PathCostVariant::kPerState;
   problem.setup = ompl_bridge::MakeSimpleSetup(query, objective);
   return problem;
+}
+
+std::string RobotProblem::ExplainInvalid(const Eigen::VectorXd& q) const {
+  if (rigid) {
+    model::KinematicData data(*tree);
+    model::ForwardKinematics(*tree, q, &data);
+    if (const std::optional<collision::LinkCollision> c = rigid->FindCollision(data.X_WL))
+      return "is in collision: " + c->link_name + " touches " + c->other_name +
+             (c->other == collision::LinkCollision::kEnvironment
+                  ? " (exact check of the rigid shapes)"
+                  : " (exact self-collision check; if these links may touch, list them in [pliant.robot] "
+                    "self_collision.ignore)");
+  }
+  return "is deformation-infeasible (rigid contact or outside the grid)";
 }
 
 ompl_bridge::PathReport EvaluatePath(const RobotProblem& problem, const og::PathGeometric& path) {

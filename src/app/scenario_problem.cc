@@ -67,15 +67,22 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   query.start = result.map.pose_map().FromPose(problem.start.ToIsometry());
   query.goal = result.map.pose_map().FromPose(problem.goal.ToIsometry());
   query.threshold = problem.threshold;
-  query.space_params = problem.ompl_context;
+  for (const auto& [key, value] : problem.ompl_context) {
+    if (key == "sampler")
+      query.valid_state_sampler = value;  // OMPL.app's valid-state sampler, not a SpaceInformation parameter
+    else
+      query.space_params.emplace_back(key, value);
+  }
   query.bounds_name = "the planning volume";
-  query.explain_invalid = [&](const Eigen::VectorXd& q) {
-    const Eigen::Isometry3d X_WB = result.map.pose_map().ToPose(q);
-    if (result.hybrid && result.hybrid->Collides(q)) return "is in collision: " + result.hybrid->DescribeCollision(q);
-    return "is infeasible: " + DescribeInfeasibleBody(*result.model, X_WB);
-  };
+  query.check_start_and_goal = options.check_start_and_goal;
+  query.explain_invalid = [&result](const Eigen::VectorXd& q) { return result.ExplainInvalid(q); };
   result.setup = ompl_bridge::MakeSimpleSetup(query, options);
   return result;
+}
+
+std::string DeformationProblem::ExplainInvalid(const Eigen::VectorXd& q) const {
+  if (hybrid && hybrid->Collides(q)) return "is in collision: " + hybrid->DescribeCollision(q);
+  return "is infeasible: " + DescribeInfeasibleBody(*model, map.pose_map().ToPose(q));
 }
 
 ompl_bridge::PathReport EvaluatePath(const DeformationProblem& problem, const og::PathGeometric& path) {

@@ -91,6 +91,15 @@ struct CalibrateOptions {
   bool json = false;                 ///< One JSON object on stdout.
 };
 
+/// Options of `pliant validate`.
+struct ValidateOptions {
+  std::string scenario;              ///< Scenario file.
+  std::string path;                  ///< OMPL.app .path file or pliant path.csv.
+  std::vector<std::string> defines;  ///< Scenario overrides SECTION:KEY=VALUE.
+  bool costs = false;                ///< Also print each valid state's cost.
+  bool json = false;                 ///< One JSON object on stdout.
+};
+
 /// The default scenario of `pliant plan` without arguments.
 inline constexpr const char* kDefaultScenario = "triple_wall.cfg";
 
@@ -106,6 +115,8 @@ int RunInfo(const InfoOptions& options, const std::string& argv0);
 int RunPareto(const ParetoOptions& options, const std::string& argv0);
 /// Runs `pliant calibrate`; returns 0.
 int RunCalibrate(const CalibrateOptions& options);
+/// Runs `pliant validate`; returns 0 when every state is valid, 2 when some are not.
+int RunValidate(const ValidateOptions& options, const std::string& argv0);
 /// Runs `pliant voxelize`; returns 0 after writing the grid file.
 int RunVoxelize(const VoxelizeOptions& options);
 

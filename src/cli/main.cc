@@ -33,6 +33,7 @@ struct AllOptions {
   VoxelizeOptions voxelize;
   ParetoOptions pareto;
   CalibrateOptions calibrate;
+  ValidateOptions validate;
 };
 
 Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
@@ -140,6 +141,16 @@ Subcommand AddCalibrate(CLI::App& app, CalibrateOptions& calibrate) {
   return {cmd, [&calibrate] { return RunCalibrate(calibrate); }};
 }
 
+Subcommand AddValidate(CLI::App& app, ValidateOptions& validate, const std::string& argv0) {
+  CLI::App* cmd = app.add_subcommand("validate", "Check every state of a path file (OMPL.app .path or path.csv)");
+  cmd->add_option("scenario", validate.scenario, "Scenario file (.cfg)")->required();
+  cmd->add_option("path", validate.path, "Path file: OMPL.app .path, or path.csv from `pliant plan --out`")->required();
+  cmd->add_option("--define,-D", validate.defines, "Scenario override SECTION:KEY=VALUE (repeatable)");
+  cmd->add_flag("--costs", validate.costs, "Also print each valid state's cost");
+  cmd->add_flag("--json", validate.json, "Print exactly one JSON object on stdout");
+  return {cmd, [&validate, argv0] { return RunValidate(validate, argv0); }};
+}
+
 // Runs the parsed subcommand; an error is printed on stderr with exit code 1.
 int RunParsed(const std::vector<Subcommand>& commands) {
   try {
@@ -165,7 +176,8 @@ int main(int argc, char** argv) {
       AddPlan(app, o.plan, argv0),         AddInfo(app, o.info, argv0),
       AddPlanners(app),                    AddBench(app, o.bench, argv0),
       AddBenchRun(app, o.bench_run, o.bench_run_seed), AddVoxelize(app, o.voxelize),
-      AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate)};
+      AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate),
+      AddValidate(app, o.validate, argv0)};
   CLI11_PARSE(app, argc, argv);
   return RunParsed(commands);
 }

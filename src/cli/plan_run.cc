@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "cli_support.h"
@@ -63,6 +64,7 @@ nlohmann::json ToJson(const ompl_bridge::PathReport& report, bool solved) {
   j["deformation_cost"] = value(report.deformation_cost);
   j["deformation_cost_per_state"] = value(report.deformation_cost_per_state);
   j["max_state_cost"] = value(report.max_state_cost);
+  j["path_state_cost"] = value(report.path_state_cost);
   j["path_feasible"] = value(report.feasible);
   return j;
 }
@@ -71,7 +73,11 @@ nlohmann::json ToJson(const PlanRun& run, const std::string& objective, const Pl
   nlohmann::json j;
   j["planner"] = run.planner->getName();
   j["objective"] = objective;
-  j["p"] = options.p;
+  // The p the search used: a planner's own pareto_weight (the lattice A* takes the objective's
+  // unless --param sets it), else the objective's.
+  j["p"] = run.planner->params().hasParam("pareto_weight")
+               ? core::ParseDouble(run.planner->params().getParam("pareto_weight")->getValue()).value_or(options.p)
+               : options.p;
   j["seed"] = options.seed;
   j["time_limit_s"] = options.time;
   j["status"] = run.status.asString();

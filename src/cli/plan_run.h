@@ -43,7 +43,7 @@ app::ProblemOptions ToProblemOptions(const PlanOptions& options);
 PlanRun SolvePlan(ompl::geometric::SimpleSetup& setup, const PlanOptions& options);
 
 /// A path report as JSON: states, length, deformation_cost (swept once), deformation_cost_per_state,
-/// max_state_cost and path_feasible; every value but states null when `solved` is false.
+/// max_state_cost, path_state_cost and path_feasible; every value but states null when `solved` is false.
 nlohmann::json ToJson(const ompl_bridge::PathReport& report, bool solved);
 
 /// The keys every plan prints: planner, objective, p, seed, time limit, status, solved, exact,

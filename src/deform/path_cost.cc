@@ -5,8 +5,6 @@
 #include <pliant/deform/path_cost.h>
 
 #include <cstdint>
-#include <optional>
-#include <unordered_set>
 
 #include <pliant/core/error.h>
 
@@ -14,8 +12,14 @@ namespace pliant::deform {
 
 PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, PathCostVariant variant,
                           bool charge_first_state) {
+  const grid::VoxelGrid<DeformationVoxel>* environment = nullptr;
   for (const auto& state : states)
-    for (const PlacedBody& b : state) PLIANT_THROW_UNLESS(b.model != nullptr, "EvaluatePathCost: null body model");
+    for (const PlacedBody& b : state) {
+      PLIANT_THROW_UNLESS(b.model != nullptr, "EvaluatePathCost: null body model");
+      if (environment == nullptr) environment = &b.model->environment();
+      PLIANT_THROW_UNLESS(&b.model->environment() == environment,
+                          "EvaluatePathCost: every body model must share one environment grid");
+    }
   PathCost result;
   if (variant == PathCostVariant::kPerState) {
     for (std::size_t k = 0; k < states.size(); ++k)
@@ -26,42 +30,15 @@ PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, Pa
       }
     return result;
   }
-  std::unordered_set<std::int64_t> removed;
+  internal::RemovedCells removed(environment == nullptr ? 0 : environment->geometry().num_cells());
   std::vector<std::int64_t> touched;
   for (std::size_t k = 0; k < states.size(); ++k) {
     double state_cost = 0.0;
     touched.clear();
-    for (const PlacedBody& b : states[k]) {
-      if (!b.X_WB.matrix().allFinite()) return PathCost{false, 0.0};
-      const DeformationCostModel& model = *b.model;
-      const auto& env = model.environment();
-      const PointBody& body = model.body();
-      const DeformationVoxel outside = model.out_of_bounds_voxel();
-      const bool outside_infeasible = model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible;
-      bool feasible = true;
-      model.VisitPointCells(b.X_WB, [&](int i, bool in, std::int64_t linear) {
-        if (!in && outside_infeasible) {
-          feasible = false;
-          return;
-        }
-        const bool gone = in && removed.count(linear) > 0;
-        // A removed cell costs nothing more, but a rigid one still blocks rigid points (D 0, S 0).
-        const DeformationVoxel removed_voxel =
-            gone && env[linear].is_rigid() ? DeformationVoxel::Rigid(0.0f) : DeformationVoxel::Empty();
-        const DeformationVoxel e = !in ? outside : (gone ? removed_voxel : env[linear]);
-        const std::optional<double> c = PairCost(e, body.material(i));
-        if (!c) {
-          feasible = false;
-          return;
-        }
-        state_cost += *c;
-        // Only body material deforms a cell; empty lattice points pass without removing it.
-        if (in && !gone && e.is_material() && body.material(i).is_material()) touched.push_back(linear);
-      });
-      if (!feasible) return PathCost{false, 0.0};
-    }
+    for (const PlacedBody& b : states[k])
+      if (!internal::SweptStateKernel(*b.model, b.X_WB, removed, &state_cost, &touched)) return PathCost{false, 0.0};
     if (charge_first_state || k > 0) result.cost += state_cost;
-    removed.insert(touched.begin(), touched.end());
+    for (const std::int64_t cell : touched) removed.insert(cell);
   }
   return result;
 }

@@ -163,6 +163,11 @@ class SceneReader {
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
       const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[m]];
       if (mesh.mVertices == nullptr && mesh.mNumVertices > 0) throw FileError(path_, "a mesh has no vertex array");
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {  // every vertex, as OMPL.app's scene::extractVertices
+        const aiVector3D& q = mesh.mVertices[v];
+        vertex_sum_ += X_FN * Eigen::Vector3d(q.x, q.y, q.z);
+      }
+      vertex_count_ += mesh.mNumVertices;
       std::vector<int> map(mesh.mNumVertices, -1);
       for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
         const aiFace& face = mesh.mFaces[f];
@@ -194,10 +199,15 @@ class SceneReader {
     for (unsigned c = 0; c < node.mNumChildren; ++c) Collect(*node.mChildren[c], X_FN, parts);
   }
 
+  /// Mean of every vertex of every mesh instance Collect visited (node transforms applied).
+  Eigen::Vector3d VertexMean() const { return vertex_count_ > 0 ? Eigen::Vector3d(vertex_sum_ / double(vertex_count_)) : Eigen::Vector3d::Zero(); }
+
  private:
   const std::string& path_;
   const aiScene& scene_;
   const MeshLoadOptions& options_;
+  Eigen::Vector3d vertex_sum_ = Eigen::Vector3d::Zero();
+  std::int64_t vertex_count_ = 0;
   std::int64_t triangles_ = 0;
   std::int64_t vertices_ = 0;
   int node_index_ = 0;
@@ -211,7 +221,12 @@ std::vector<std::string> SupportedMeshExtensions() {
   return out;
 }
 
-std::vector<MeshPart> LoadMeshParts(const std::string& path, const MeshLoadOptions& options) {
+namespace {
+
+// LoadMeshParts with extra assimp post-processing steps; *vertex_mean (if given) receives the
+// mean of every vertex of every mesh instance in the output frame.
+std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& options, unsigned extra_steps,
+                                Eigen::Vector3d* vertex_mean) {
   PLIANT_THROW_UNLESS(std::isfinite(options.scale) && options.scale > 0.0,
                       "LoadTriangleMesh: scale must be finite and > 0, got " << options.scale);
   const MeshFormat& format = FormatOf(path);
@@ -221,7 +236,7 @@ std::vector<MeshPart> LoadMeshParts(const std::string& path, const MeshLoadOptio
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure | extra_steps);
   if (scene == nullptr) {
     const std::string error = importer.GetErrorString();
     if (error.find("No meshes remaining") != std::string::npos)  // SortByPType removed every point/line mesh
@@ -251,7 +266,26 @@ std::vector<MeshPart> LoadMeshParts(const std::string& path, const MeshLoadOptio
   std::vector<MeshPart> parts;
   reader.Collect(*scene->mRootNode, X_FA, &parts);
   if (parts.empty()) throw FileError(path, "the mesh file contains no triangles");
+  if (vertex_mean != nullptr) *vertex_mean = reader.VertexMean();
   return parts;
+}
+
+}  // namespace
+
+std::vector<MeshPart> LoadMeshParts(const std::string& path, const MeshLoadOptions& options) {
+  return LoadParts(path, options, 0u, nullptr);
+}
+
+OmplAppRobotMesh LoadOmplAppRobotMesh(const std::string& path) {
+  MeshLoadOptions options;
+  options.frame = MeshFrame::kAsImported;
+  OmplAppRobotMesh robot;
+  // OMPL.app's RigidBodyGeometry::addRobotMesh steps that change the vertex set (its
+  // SortByPType and Triangulate are ours too; OptimizeGraph only flattens nodes).
+  for (const MeshPart& part :
+       LoadParts(path, options, aiProcess_GenNormals | aiProcess_JoinIdenticalVertices, &robot.center))
+    model::AppendMesh(part.mesh, &robot.mesh);
+  return robot;
 }
 
 model::TriangleMesh LoadTriangleMesh(const std::string& path, const MeshLoadOptions& options) {

@@ -108,9 +108,11 @@ ScenarioMeshData LoadScenarioMeshes(const Scenario& scenario) {
   ScenarioMeshData data;
   try {
     if (!m.robot.empty()) {
-      data.robot_B = LoadTriangleMesh(m.robot, options);
-      const Eigen::Vector3d center = model::ComputeBounds(data.robot_B).center();
-      for (Eigen::Vector3d& v : data.robot_B.vertices) v -= center;  // OMPL.app recentres the robot
+      // OMPL.app recentres the robot on its vertex mean, in the plane only for SE(2).
+      OmplAppRobotMesh robot = LoadOmplAppRobotMesh(m.robot);
+      if (scenario.problem.state_space == model::RigidBodySpace::kSE2) robot.center.z() = 0.0;
+      data.robot_B = std::move(robot.mesh);
+      for (Eigen::Vector3d& v : data.robot_B.vertices) v -= robot.center;
     }
     if (!m.world.empty()) {
       const std::vector<MeshPart> parts = LoadMeshParts(m.world, options);

@@ -15,6 +15,7 @@
 
 #include <pliant/core/error.h>
 #include <pliant/model/rigid_body_cost_model.h>
+#include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
 
 namespace pliant::ompl_bridge {
@@ -71,6 +72,16 @@ ob::PlannerPtr DeformationAStarPlanner::Allocate(const ob::SpaceInformationPtr& 
 void DeformationAStarPlanner::setParetoWeight(double p) {
   PLIANT_THROW_UNLESS(p >= 0.0 && p <= 1.0, "DeformationAStarPlanner: pareto_weight must be in [0, 1], got " << p);
   params_.pareto_weight = p;
+  pareto_weight_set_ = true;
+}
+
+void DeformationAStarPlanner::setup() {
+  Planner::setup();
+  // The weighted objective's p is the problem's p; a pareto_weight set on the planner wins.
+  if (pareto_weight_set_ || !pdef_ || !pdef_->hasOptimizationObjective()) return;
+  if (const auto* weighted =
+          dynamic_cast<const WeightedDeformationObjective*>(pdef_->getOptimizationObjective().get()))
+    params_.pareto_weight = weighted->p();
 }
 
 void DeformationAStarPlanner::setYawStep(double yaw_step) {

@@ -23,8 +23,12 @@ PathReport EvaluatePath(const ob::SpaceInformationPtr& si, const StateCostModel&
     report.configurations.insert(report.configurations.end(), motion.begin() + (i == 0 ? 0 : 1), motion.end());
   }
   if (report.states == 1) report.configurations.push_back(cost.Configuration(path.getState(0)));
-  for (std::size_t i = 0; i < report.states && report.feasible; ++i)
-    report.feasible = si->satisfiesBounds(path.getState(i));
+  for (std::size_t i = 0; i < report.states; ++i) {
+    report.feasible = report.feasible && si->satisfiesBounds(path.getState(i));
+    const deform::StateCost c = cost.model().EvaluateState(cost.Configuration(path.getState(i)));
+    report.feasible = report.feasible && c.feasible;
+    report.path_state_cost += c.feasible ? c.cost : 0.0;
+  }
   for (const Eigen::VectorXd& q : report.configurations) {
     report.feasible = report.feasible && checked.model().IsFeasible(q);
     const deform::StateCost c = cost.model().EvaluateState(q);

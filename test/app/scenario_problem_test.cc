@@ -2,6 +2,7 @@
 #include <pliant/app/scenario_problem.h>
 
 #include <gtest/gtest.h>
+#include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
@@ -78,9 +79,10 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   ProblemOptions bad_p;
   bad_p.p = 1.5;
   PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(io::LoadScenario(Scenario("cube_wall.cfg")), bad_p), "1.5");
-  // OMPL.app's sampler key is read by io but not supported by the problem builder yet.
+  // OMPL.app's sampler key installs that OMPL valid-state sampler (as OMPL.app's CFGBenchmark).
   const io::Scenario sampler = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:sampler=bridge_test"});
-  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(sampler, ProblemOptions{}), "sampler");
+  const auto si = MakeDeformationProblem(sampler, ProblemOptions{}).setup->getSpaceInformation();
+  EXPECT_NE(dynamic_cast<ompl::base::BridgeTestValidStateSampler*>(si->allocValidStateSampler().get()), nullptr);
   // Context keys OMPL knows are applied.
   const io::Scenario fraction =
       io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:longest_valid_segment_fraction=0.002"});

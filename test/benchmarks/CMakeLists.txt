@@ -60,6 +60,14 @@ if(PLIANT_WITH_OMPL)
   pliant_set_warnings(omplapp_checker_benchmark)
 endif()
 
+# checkMotion against each objective's motionCost on RRT*'s motions (docs/benchmarks.md).
+if(PLIANT_WITH_OMPL)
+  add_executable(motion_cost_benchmark motion_cost_benchmark.cc)
+  target_link_libraries(motion_cost_benchmark PRIVATE pliant::app)
+  target_compile_definitions(motion_cost_benchmark PRIVATE PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  pliant_set_warnings(motion_cost_benchmark)
+endif()
+
 # GradienT-RRT vs stock T-RRT on the Panda soft-reach scenario (shared data; docs/benchmarks.md).
 if(PLIANT_WITH_OMPL)
   add_executable(panda_planner_benchmark panda_planner_benchmark.cc)

@@ -10,3 +10,5 @@ pliant_add_test(pareto_cli_test pareto_cli_test.cc LIBS nlohmann_json::nlohmann_
 add_dependencies(pareto_cli_test pliant_cli)
 pliant_add_test(pliant_bench_test pliant_bench_test.cc LIBS pliant::io)
 add_dependencies(pliant_bench_test pliant_cli)
+pliant_add_test(validate_cli_test validate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(validate_cli_test pliant_cli)

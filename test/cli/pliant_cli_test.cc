@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -60,6 +61,67 @@ TEST(PliantCli, RobotPlanJsonHasTheSameReportKeysAsRigidPlans) {
   EXPECT_LE(j["deformation_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9);
   EXPECT_GE(j["deformation_cost"].get<double>(), 0.0);
   EXPECT_LE(j["max_state_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9);
+}
+
+// --p reaches the lattice A*, and path_state_cost reads off the thesis' triple-wall column at
+// p = 0 (55 states, cost 1062.0, 61.46 cells of 8 mm; research notes §7.1).
+TEST(PliantCli, PReachesTheLatticeAStarAndPathStateCostIsTheThesisColumn) {
+  const CliRun zero = RunPliant("plan --planner deformationastar --p 0 --json");
+  ASSERT_EQ(zero.exit_code, 0) << zero.out;
+  const nlohmann::json a = nlohmann::json::parse(zero.out);
+  EXPECT_EQ(a["p"], 0.0);
+  EXPECT_EQ(a["states"], 55);
+  EXPECT_EQ(a["path_state_cost"], 1062.0);
+  EXPECT_NEAR(a["length"].get<double>() / 0.008, 61.46, 0.01);
+  const CliRun half = RunPliant("plan --planner deformationastar --p 0.5 --json");
+  ASSERT_EQ(half.exit_code, 0) << half.out;
+  const nlohmann::json b = nlohmann::json::parse(half.out);
+  EXPECT_EQ(b["p"], 0.5);
+  EXPECT_NE(b["states"], 55);
+  EXPECT_LT(b["path_state_cost"].get<double>(), 1062.0);
+}
+
+// docs/file_formats.md "pliant plan --json": every bundled scenario, an OMPL.app mesh problem
+// and a robot scenario print the documented keys with the documented types.
+TEST(PliantCli, PlanJsonFollowsTheDocumentedContractOnEveryBundledScenario) {
+  const std::string shared = PLIANT_SHARED_DATA_DIR;
+  std::vector<std::string> plans;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(PLIANT_TEST_DATA_DIR) + "/scenarios")) {
+    const std::string file = entry.path().string();
+    if (entry.path().stem() == "panda_soft_reach") {
+      if (!std::filesystem::exists(shared + "/example-robot-data")) continue;  // needs the shared Panda
+      plans.push_back(file + " -D pliant.robot:data_dir=" + shared);
+    } else {
+      plans.push_back(file);
+    }
+  }
+  ASSERT_GE(plans.size(), 4u);
+  if (std::filesystem::exists(shared + "/omplapp/3D/Easy.cfg")) plans.push_back(shared + "/omplapp/3D/Easy.cfg");
+  plans.push_back(std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg");
+  const char* strings[] = {"scenario", "scenario_file", "planner", "objective", "status"};
+  const char* numbers[] = {"p", "seed", "time_limit_s", "time_s"};
+  const char* path_numbers[] = {"length", "deformation_cost", "deformation_cost_per_state", "path_state_cost",
+                                "max_state_cost"};
+  for (const std::string& plan : plans) {
+    const CliRun run = RunPliant("plan " + plan + " --planner rrtconnect --seed 1 --time 20 --json");
+    ASSERT_EQ(run.exit_code, 0) << plan << "\n" << run.out;
+    const nlohmann::json j = nlohmann::json::parse(run.out);
+    for (const char* key : strings) EXPECT_TRUE(j.contains(key) && j[key].is_string()) << plan << ": " << key;
+    for (const char* key : numbers) EXPECT_TRUE(j.contains(key) && j[key].is_number()) << plan << ": " << key;
+    for (const char* key : {"solved", "exact", "path_feasible"})
+      EXPECT_TRUE(j.contains(key) && j[key].is_boolean()) << plan << ": " << key;
+    EXPECT_TRUE(j.contains("states") && j["states"].is_number_integer()) << plan;
+    for (const char* key : path_numbers) {
+      ASSERT_TRUE(j.contains(key) && j[key].is_number()) << plan << ": " << key;
+      EXPECT_GE(j[key].get<double>(), 0.0) << plan << ": " << key;
+    }
+    EXPECT_TRUE(j["path_feasible"].get<bool>()) << plan;
+    EXPECT_LE(j["deformation_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9) << plan;
+    EXPECT_LE(j["max_state_cost"].get<double>(), j["deformation_cost_per_state"].get<double>() + 1e-9) << plan;
+    EXPECT_EQ(j.contains("robot"), plan.find("panda") != std::string::npos ||
+                                       plan.find("folding_arm") != std::string::npos)
+        << plan;
+  }
 }
 
 TEST(PliantCli, OutWritesCsvSvgAndPly) {

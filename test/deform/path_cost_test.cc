@@ -4,7 +4,10 @@
 /// handling, infeasibility, and kSweptOnce <= kPerState on random paths in the thesis scenes.
 #include <pliant/deform/path_cost.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -64,6 +67,20 @@ DeformationCostModel Model(std::shared_ptr<Grid> env, std::shared_ptr<PointBody>
   DeformationCostModelParams params;
   params.out_of_bounds = policy;
   return DeformationCostModel(std::move(env), std::move(body), params);
+}
+
+// n + 1 poses from a to b: linear translation, slerped rotation.
+std::vector<Eigen::Isometry3d> StraightPath(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, int n) {
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  std::vector<Eigen::Isometry3d> path;
+  for (int k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = qa.slerp(t, qb).toRotationMatrix();
+    X.translation() = (1 - t) * a.translation() + t * b.translation();
+    path.push_back(X);
+  }
+  return path;
 }
 
 // Two rigid points one cell apart step through a 3-cell soft slab (each pair costs S_e 0.5).
@@ -210,15 +227,7 @@ TEST(EvaluatePathCost, SweptOnceNeverExceedsPerStateOnRandomPaths) {
     int paying = 0, strictly_less = 0;
     for (int trial = 0; trial < 60; ++trial) {
       const Eigen::Isometry3d a = test::RandomPose(&rng, c.lo, c.hi), b = test::RandomPose(&rng, c.lo, c.hi);
-      std::vector<Eigen::Isometry3d> path;
-      const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
-      for (int k = 0; k <= 60; ++k) {
-        const double s = k / 60.0;
-        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-        X.linear() = qa.slerp(s, qb).toRotationMatrix();
-        X.translation() = (1 - s) * a.translation() + s * b.translation();
-        path.push_back(X);
-      }
+      const std::vector<Eigen::Isometry3d> path = StraightPath(a, b, 60);
       for (bool first : {true, false}) {
         const PathCost per_state = EvaluatePathCost(model, path, PathCostVariant::kPerState, first);
         const PathCost swept = EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, first);
@@ -235,6 +244,66 @@ TEST(EvaluatePathCost, SweptOnceNeverExceedsPerStateOnRandomPaths) {
     EXPECT_GT(paying, 5);
     EXPECT_GT(strictly_less, 5);
   }
+}
+
+// The swept-once rule point by point, with no broad phase: the reference the kernel
+// (internal::SweptStateKernel, which skips the points its sphere tree proves clear) must match.
+PathCost ReferenceSweptOnce(const DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& poses,
+                            bool charge_first_state) {
+  std::vector<std::int64_t> removed;  // sorted
+  PathCost result;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    double cost = 0.0;
+    bool feasible = true;
+    std::vector<std::int64_t> touched;
+    model.VisitPointCells(poses[k], [&](int i, bool in, std::int64_t linear) {
+      if (!in && model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible) feasible = false;
+      const bool gone = in && std::binary_search(removed.begin(), removed.end(), linear);
+      DeformationVoxel e = in ? model.environment()[linear] : model.out_of_bounds_voxel();
+      if (gone) e = e.is_rigid() ? DeformationVoxel::Rigid(0.0f) : DeformationVoxel::Empty();
+      const std::optional<double> c = PairCost(e, model.body().material(i));
+      if (!c) feasible = false;
+      else cost += *c;
+      if (in && !gone && e.is_material() && model.body().material(i).is_material()) touched.push_back(linear);
+    });
+    if (!feasible) return PathCost{false, 0.0};
+    if (charge_first_state || k > 0) result.cost += cost;
+    removed.insert(removed.end(), touched.begin(), touched.end());
+    std::sort(removed.begin(), removed.end());
+  }
+  return result;
+}
+
+// Random straight-line paths through free space, soft and rigid material and out of the grid
+// (both policies): the kernel's swept-once cost equals the point-by-point reference.
+TEST(EvaluatePathCost, SweptOnceMatchesThePointByPointReference) {
+  struct Case {
+    test::TestScene scene;
+    Eigen::Vector3d lo, hi;  // reaching past the grid's edge
+  };
+  const Case cases[] = {{test::CubeWall(false), Eigen::Vector3d(-0.02, 0.05, 0.05), Eigen::Vector3d(0.5, 0.45, 0.45)},
+                        {test::CubeWall(true), Eigen::Vector3d(-0.02, 0.05, 0.05), Eigen::Vector3d(0.5, 0.45, 0.45)},
+                        {test::TripleWall(3), Eigen::Vector3d(-0.01, 0.02, 0.02), Eigen::Vector3d(0.22, 0.5, 0.22)}};
+  core::Rng rng(23);
+  int paying = 0, infeasible = 0;
+  for (const Case& c : cases)
+    for (const OutOfBoundsPolicy policy : {OutOfBoundsPolicy::kInfeasible, OutOfBoundsPolicy::kRigid}) {
+      const DeformationCostModel model = test::MakeModel(c.scene, policy);
+      for (int trial = 0; trial < 40; ++trial) {
+        const Eigen::Isometry3d a = test::RandomPose(&rng, c.lo, c.hi), b = test::RandomPose(&rng, c.lo, c.hi);
+        const std::vector<Eigen::Isometry3d> path = StraightPath(a, b, 40);
+        for (bool first : {true, false}) {
+          const PathCost kernel = EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, first);
+          const PathCost reference = ReferenceSweptOnce(model, path, first);
+          ASSERT_EQ(kernel.feasible, reference.feasible) << "trial " << trial;
+          EXPECT_NEAR(kernel.cost, reference.cost, 1e-9 * (1.0 + reference.cost)) << "trial " << trial;
+          paying += kernel.feasible && kernel.cost > 0.0;
+          infeasible += !kernel.feasible;
+        }
+      }
+    }
+  EXPECT_GT(paying, 20);      // the paths do cross material
+  EXPECT_GT(infeasible, 10);  // and rigid material or the grid's edge
 }
 
 // Several bodies per state (an arm's links): within a state every point of every body pays;
@@ -262,6 +331,10 @@ TEST(PathCostTest, BodiesOfOneStateShareTheSweptCells) {
   for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce})
     EXPECT_FALSE(EvaluatePathCost({{{&a, in}, {&b, outside}}}, v).feasible);
   EXPECT_THROW(EvaluatePathCost({{{nullptr, in}}}, PathCostVariant::kPerState), std::invalid_argument);
+  // Bodies on different grids cannot share swept cells.
+  const DeformationCostModel other(SlabEnvironment(kSoftWall), RowBody({kRigidBody}));
+  for (PathCostVariant v : {PathCostVariant::kPerState, PathCostVariant::kSweptOnce})
+    EXPECT_THROW(EvaluatePathCost({{{&a, in}}, {{&other, in}}}, v), std::invalid_argument);
 }
 
 }  // namespace

@@ -47,6 +47,17 @@ TEST(LoadTriangleMesh, PlyTetrahedron) {
   EXPECT_NEAR(model::ComputeSignedVolume(m), 1.0 / 6.0, 1e-9);
 }
 
+// OMPL.app's robot centre is the vertex mean, not the bounding-box centre: the tetrahedron's
+// corners each appear once per face (flat normals), so the mean is (1/4, 1/4, 1/4), while the
+// box centre is (1/2, 1/2, 1/2).
+TEST(LoadOmplAppRobotMesh, CentreIsTheVertexMeanAfterOmplAppsSteps) {
+  const OmplAppRobotMesh robot = LoadOmplAppRobotMesh(Mesh("tetrahedron.ply"));
+  EXPECT_TRUE(robot.center.isApprox(Eigen::Vector3d::Constant(0.25), 1e-12)) << robot.center.transpose();
+  EXPECT_EQ(robot.mesh.num_triangles(), 4u);
+  EXPECT_TRUE(model::ComputeBounds(robot.mesh).center().isApprox(Eigen::Vector3d::Constant(0.5), 1e-12));
+  EXPECT_THROW(LoadOmplAppRobotMesh(Mesh("missing.ply")), FileError);
+}
+
 TEST(LoadTriangleMesh, ScaleForUnitlessFormats) {
   MeshLoadOptions options;
   options.scale = 0.001;  // as for an STL written in millimetres

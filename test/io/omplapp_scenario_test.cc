@@ -2,6 +2,7 @@
 /// @file
 /// OMPL.app problem files read unmodified (robot/world meshes, all rigid), pliant mesh keys
 /// ([pliant.mesh], [pliant.mesh.NODE]) and their bad inputs.
+#include <pliant/io/mesh_loader.h>
 #include <pliant/io/scenario.h>
 
 #include <cstdint>
@@ -56,8 +57,14 @@ TEST_F(OmplAppScenarioTest, UnmodifiedProblemsLoadAllRigid) {
     for (const auto& [material, mesh] : meshes.world_groups) world_triangles += mesh.num_triangles();
     EXPECT_GT(meshes.robot_B.num_triangles(), 0u);
     EXPECT_EQ(meshes.rigid_world_W.num_triangles(), world_triangles);  // no pliant keys: all rigid
-    // The robot is recentred on its bounding-box centre, as OMPL.app does.
-    EXPECT_LT(model::ComputeBounds(meshes.robot_B).center().norm(), 1e-9);
+    // The robot is recentred on OMPL.app's centre, the vertex mean after its assimp steps (for
+    // SE(2) in x and y only); the mean of our welded vertices differs, so compare to the loader's.
+    const OmplAppRobotMesh robot = LoadOmplAppRobotMesh(s.meshes->robot);
+    Eigen::Vector3d shift = robot.center;
+    if (s.problem.state_space == model::RigidBodySpace::kSE2) shift.z() = 0.0;
+    ASSERT_EQ(meshes.robot_B.vertices.size(), robot.mesh.vertices.size());
+    for (std::size_t v = 0; v < robot.mesh.vertices.size(); ++v)
+      EXPECT_LT((meshes.robot_B.vertices[v] - (robot.mesh.vertices[v] - shift)).norm(), 1e-9);
     EXPECT_EQ(ScenarioOutOfBounds(s), deform::OutOfBoundsPolicy::kFree);
     EXPECT_GT(BuildBody(s)->size(), 0);
   }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 #include <string>
 
@@ -24,17 +25,25 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-TEST(DeformationAStarPlannerTest, TripleWallThroughSimpleSetupMatchesTheCore) {
-  const test::TestScene scene = test::TripleWall(1);
-  const auto model = std::make_shared<deform::DeformationCostModel>(scene.environment, scene.body);
-  const RigidBodyStateMap map(RigidBodySpace::kTranslation3);
+// The scene's start and goal in an R^3 SimpleSetup with the deformation validity checker.
+og::SimpleSetup TripleWallSetup(const test::TestScene& scene, std::shared_ptr<const deform::DeformationCostModel> model,
+                                const RigidBodyStateMap& map) {
   og::SimpleSetup ss(MakeRigidBodyStateSpace(RigidBodySpace::kTranslation3, testing::BodyInsideGridBox(scene)));
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  ss.setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, model, map));
+  ss.setStateValidityChecker(std::make_shared<DeformationValidityChecker>(si, std::move(model), map));
   ob::ScopedState<> start(si), goal(si);
   map.FromPose(Eigen::Isometry3d(Eigen::Translation3d(scene.start)), start.get());
   map.FromPose(Eigen::Isometry3d(Eigen::Translation3d(scene.goal)), goal.get());
   ss.setStartAndGoalStates(start, goal, 1e-9);
+  return ss;
+}
+
+TEST(DeformationAStarPlannerTest, TripleWallThroughSimpleSetupMatchesTheCore) {
+  const test::TestScene scene = test::TripleWall(1);
+  const auto model = std::make_shared<deform::DeformationCostModel>(scene.environment, scene.body);
+  const RigidBodyStateMap map(RigidBodySpace::kTranslation3);
+  og::SimpleSetup ss = TripleWallSetup(scene, model, map);
+  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
   auto planner = std::make_shared<DeformationAStarPlanner>(si, model, map);
   planner->params().setParam("pareto_weight", "0.1");
   ss.setPlanner(planner);
@@ -68,6 +77,29 @@ TEST(DeformationAStarPlannerTest, TripleWallThroughSimpleSetupMatchesTheCore) {
 
   planner->clear();
   EXPECT_EQ(planner->last_result().expansions, 0);
+}
+
+// The weighted objective's p reaches the search unless pareto_weight was set on the planner:
+// on the triple wall, p = 0.1 gives the research notes' 70-state path (as the core above).
+TEST(DeformationAStarPlannerTest, TakesTheWeightedObjectivesPUnlessItsOwnIsSet) {
+  const test::TestScene scene = test::TripleWall(1);
+  const auto model = std::make_shared<deform::DeformationCostModel>(scene.environment, scene.body);
+  const RigidBodyStateMap map(RigidBodySpace::kTranslation3);
+  const auto plan = [&](double objective_p, const char* planner_p) {
+    og::SimpleSetup ss = TripleWallSetup(scene, model, map);
+    const ob::SpaceInformationPtr si = ss.getSpaceInformation();
+    ss.setOptimizationObjective(std::make_shared<WeightedDeformationObjective>(si, model, map, objective_p));
+    auto planner = std::make_shared<DeformationAStarPlanner>(si, model, map);
+    if (planner_p != nullptr) planner->params().setParam("pareto_weight", planner_p);
+    ss.setPlanner(planner);
+    EXPECT_EQ(ss.solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+    return std::make_pair(planner->getParetoWeight(), ss.getSolutionPath().getStateCount());
+  };
+  EXPECT_EQ(plan(0.1, nullptr), std::make_pair(0.1, std::size_t{70}));
+  const auto p_half = plan(0.5, nullptr);
+  EXPECT_EQ(p_half.first, 0.5);
+  EXPECT_NE(p_half.second, 70u);                                  // p moves the path
+  EXPECT_EQ(plan(0.5, "0.1"), std::make_pair(0.1, std::size_t{70}));  // the planner's own p wins
 }
 
 TEST(DeformationAStarPlannerTest, RegistryAllocatesFromTheValidityChecker) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -40,6 +41,9 @@ struct RobotProblem {
   ompl_bridge::StateCostModel checked() const;
   /// The objective's cost model: `model`.
   ompl_bridge::StateCostModel cost() const;
+  /// Why the validity checker rejects q, completing "<state> …": "is in collision: l1 touches l3
+  /// (…)" or "is deformation-infeasible (…)".
+  std::string ExplainInvalid(const Eigen::VectorXd& q) const;
 };
 
 /// Loads the robot's assets and builds the problem. Under `rigid_environment = exact` the rigid

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -33,6 +34,9 @@ enum class RigidCheck {
 /// How to build a problem: its objective, and how rigid mesh parts are checked.
 struct ProblemOptions : ompl_bridge::ObjectiveOptions {
   RigidCheck rigid_check = RigidCheck::kExact;  ///< Used only with both a robot and a world mesh.
+  /// ompl_bridge::PlanningQuery::check_start_and_goal: off builds a problem whose start or goal
+  /// is invalid, for checking states only.
+  bool check_start_and_goal = true;
 };
 
 /// Everything one rigid-body planning query needs; the SimpleSetup owns the OMPL side.
@@ -49,6 +53,9 @@ struct DeformationProblem {
   ompl_bridge::StateCostModel checked() const;
   /// The objective's cost model: `model` as a rigid body.
   ompl_bridge::StateCostModel cost() const;
+  /// Why the validity checker rejects q, completing "<state> …": "is in collision: <what
+  /// touches what>" or "is infeasible: <its rigid–rigid and out-of-grid points>".
+  std::string ExplainInvalid(const Eigen::VectorXd& q) const;
   /// Body poses of configurations (e.g. a PathReport's samples), for drawing and CSV.
   std::vector<Eigen::Isometry3d> Poses(const std::vector<Eigen::VectorXd>& configurations) const;
 };

@@ -144,6 +144,9 @@ class DeformationCostModel final {
 
   friend StateCost internal::EvaluateStateKernel(const DeformationCostModel&, const Eigen::Isometry3d&,
                                                 internal::StateKernelPath);
+  friend bool internal::SweptStateKernel(const DeformationCostModel&, const Eigen::Isometry3d&,
+                                         const internal::RemovedCells&, double*,
+                                         std::vector<std::int64_t>*);
 };
 
 }  // namespace pliant::deform

@@ -44,7 +44,7 @@ struct PlacedBody {
 /// shares the first one's grid): kPerState sums the bodies' state costs; kSweptOnce charges
 /// each environment cell once over the path, whichever body touched it (within one state every
 /// point of every body pays). States are not a continuous motion: sample it densely first.
-/// @throws std::invalid_argument for a null model.
+/// @throws std::invalid_argument for a null model or models on different grids.
 PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, PathCostVariant variant,
                           bool charge_first_state = true);
 

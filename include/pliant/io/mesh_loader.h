@@ -51,6 +51,19 @@ struct MeshPart {
   model::TriangleMesh mesh;
 };
 
+/// A robot mesh as OMPL.app reads it (frame kAsImported).
+struct OmplAppRobotMesh {
+  model::TriangleMesh mesh;  ///< The triangles, as LoadTriangleMesh.
+  /// OMPL.app's robot centre (RigidBodyGeometry::getRobotCenter): the mean of every vertex of
+  /// every mesh instance, node transforms applied, after its assimp post-processing (GenNormals
+  /// and JoinIdenticalVertices decide which vertices exist). OMPL.app subtracts it from the robot
+  /// before placing it at a state (only x and y for SE(2) problems).
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+};
+
+/// Loads an OMPL.app robot mesh and its centre in one import. @throws FileError as LoadMeshParts.
+OmplAppRobotMesh LoadOmplAppRobotMesh(const std::string& path);
+
 /// File extensions (lower case, with the dot) the loader accepts: .dae .stl .obj .ply .off.
 /// Other formats assimp could read are refused: their unit and axis conventions are untested
 /// here, and refusing them keeps assimp's less-fuzzed importers away from untrusted files.

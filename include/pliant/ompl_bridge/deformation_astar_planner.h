@@ -22,7 +22,8 @@ namespace pliant::ompl_bridge {
 /// polling the termination condition, and adds the path of cell-centre states. An off-centre
 /// start (goal) is joined to its cell centre by one extra motion if si->checkMotion accepts it.
 ///
-/// Declared parameters: `pareto_weight` (p, "0.:0.01:1."), `yaw_step` (SE(2) radians),
+/// Declared parameters: `pareto_weight` (p, "0.:0.01:1."; unless set, setup() takes it from the
+/// problem's WeightedDeformationObjective, so the objective's p and the search's agree), `yaw_step` (SE(2) radians),
 /// `neighbourhood` (26 or 6 for R^3, 8 or 4 for SE(2); 0 = the full set). Lattice states must
 /// also satisfy the state space bounds. SE(3) spaces are not supported.
 ///
@@ -44,9 +45,11 @@ class DeformationAStarPlanner final : public ompl::base::Planner {
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
+  /// Takes p from a WeightedDeformationObjective of the problem unless setParetoWeight was called.
+  void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
-  /// Sets p ∈ [0, 1]. @throws std::invalid_argument outside [0, 1].
+  /// Sets p ∈ [0, 1] (it then wins over the objective's). @throws std::invalid_argument outside [0, 1].
   void setParetoWeight(double p);
   /// p.
   double getParetoWeight() const { return params_.pareto_weight; }
@@ -73,6 +76,7 @@ class DeformationAStarPlanner final : public ompl::base::Planner {
   planning::DeformationAStarResult last_result_;
   std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
   std::atomic<long long> expansions_{0};
+  bool pareto_weight_set_ = false;
 };
 
 }  // namespace pliant::ompl_bridge

@@ -23,6 +23,9 @@ struct PathReport {
   double deformation_cost = 0.0;            ///< deform::PathCostVariant::kSweptOnce over the samples.
   double deformation_cost_per_state = 0.0;  ///< kPerState over the same samples.
   double max_state_cost = 0.0;              ///< Largest cost of a feasible sample.
+  /// Σ of the state costs at the path's own states, first included (no sub-samples): what the
+  /// lattice A* minimises as deformation and the thesis' tables count.
+  double path_state_cost = 0.0;
   bool feasible = true;                     ///< Every path state within bounds, every sample valid.
   std::vector<Eigen::VectorXd> configurations;  ///< The samples, start to goal.
 };

@@ -39,9 +39,15 @@ struct PlanningQuery {
   double threshold = 1e-6;          ///< Goal tolerance in the space's metric.
   /// SpaceInformation parameters (longest_valid_segment_fraction, …) as (key, value), applied in order.
   std::vector<std::pair<std::string, std::string>> space_params;
+  /// OMPL.app's `sampler`: the valid-state sampler planners such as PRM draw from — uniform,
+  /// gaussian, obstacle_based, max_clearance or bridge_test (OMPL's samplers); empty: OMPL's default.
+  std::string valid_state_sampler;
   std::string start_name = "start";  ///< The start in error messages (e.g. "start.q").
   std::string goal_name = "goal";    ///< The goal in error messages.
   std::string bounds_name = "the state space bounds";  ///< The bounds in error messages.
+  /// Reject a start or goal outside the bounds or invalid (off: a problem only for checking
+  /// states, as `pliant validate` does; OMPL's planners would refuse it).
+  bool check_start_and_goal = true;
   /// What a configuration the validity checker rejects is, completing "<start_name> …" in the
   /// error (e.g. "is in collision: l1 touches l3"); unset: "is infeasible".
   std::function<std::string(const Eigen::VectorXd& q)> explain_invalid;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -66,6 +67,47 @@ void RunStateKernel(StateKernelPath path, const StateKernelInput& in, StateKerne
 /// EvaluateState's body (broad phase, then RunStateKernel on the remaining runs of points) with
 /// a forced path. @throws std::invalid_argument if !StateKernelPathAvailable(path).
 StateCost EvaluateStateKernel(const DeformationCostModel& model, const Eigen::Isometry3d& X_WB, StateKernelPath path);
+
+/// The cells a swept-once path has deformed so far: one bit per grid cell in a per-thread
+/// bitmap that is reused across calls (an instance clears the bits it set when it is
+/// destroyed), so that the per-point lookup of SweptStateKernel is one bit test and costs no
+/// allocation. One instance per thread at a time.
+class RemovedCells {
+ public:
+  /// A set over a grid of `num_cells` cells (compiled, src/deform/state_cost_kernel.cc).
+  explicit RemovedCells(std::int64_t num_cells);
+  ~RemovedCells();
+  RemovedCells(const RemovedCells&) = delete;
+  RemovedCells& operator=(const RemovedCells&) = delete;
+
+  /// True if cell `linear` (in [0, num_cells)) is in the set.
+  bool contains(std::int64_t linear) const {
+    return (bits_[static_cast<std::uint64_t>(linear) >> 6] >> (static_cast<std::uint64_t>(linear) & 63u)) & 1u;
+  }
+  /// Adds cell `linear`.
+  void insert(std::int64_t linear) {
+    std::uint64_t& word = bits_[static_cast<std::uint64_t>(linear) >> 6];
+    const std::uint64_t bit = std::uint64_t{1} << (static_cast<std::uint64_t>(linear) & 63u);
+    if (word & bit) return;
+    word |= bit;
+    cells_.push_back(linear);
+  }
+  /// Number of cells in the set.
+  std::size_t size() const { return cells_.size(); }
+
+ private:
+  std::uint64_t* bits_;              // the thread's bitmap, all zero outside cells_
+  std::vector<std::int64_t> cells_;  // the bits set, to clear them again
+};
+
+/// One state of the swept-once path cost (path_cost.h) with EvaluateState's broad phase (points
+/// it skips lie in non-material cells inside the grid: they cost 0 and deform nothing). Adds the
+/// state's pair costs to *cost, treating the cells in `removed` (deformed earlier on the path) as
+/// removed, and appends the material cells this state deforms to *touched. Returns false if the
+/// state is infeasible (*cost is then meaningless).
+bool SweptStateKernel(const DeformationCostModel& model, const Eigen::Isometry3d& X_WB,
+                      const RemovedCells& removed, double* cost,
+                      std::vector<std::int64_t>* touched);
 
 /// The scalar loop from `sums->next` to the end; stops at the first point that makes the
 /// state infeasible (the cost then no longer matters).
