@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <pliant/collision/mesh_collision_checker.h>
+#include <pliant/core/error.h>
 #include <pliant/io/scenario_assets.h>
 #include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/ompl_bridge/planning_query.h>
@@ -28,6 +29,24 @@ std::string DescribeInfeasibleBody(const deform::DeformationCostModel& model, co
   return os.str();
 }
 
+// The options with OMPL.app's `[problem] objective` applied: it fills kAuto, and contradicting an
+// explicit objective is an error.
+ProblemOptions WithScenarioObjective(const io::Scenario& scenario, ProblemOptions options) {
+  const std::string& named = scenario.problem.objective;
+  if (named.empty()) return options;
+  ompl_bridge::ObjectiveKind kind;
+  try {
+    kind = ompl_bridge::ParseObjectiveKind(named);
+  } catch (const ArgumentError& e) {
+    throw io::ConfigError(scenario.source + ": [problem] objective = '" + named + "': " + e.what(), scenario.source, 0);
+  }
+  if (options.objective != ompl_bridge::ObjectiveKind::kAuto && options.objective != kind)
+    throw ArgumentError(scenario.source + ": the objective " + ompl_bridge::ToString(options.objective) +
+                        " contradicts [problem] objective = " + named);
+  options.objective = kind;
+  return options;
+}
+
 }  // namespace
 
 ompl_bridge::StateCostModel DeformationProblem::checked() const {
@@ -43,7 +62,8 @@ std::vector<Eigen::Isometry3d> DeformationProblem::Poses(const std::vector<Eigen
   return poses;
 }
 
-DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options) {
+DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& requested) {
+  const ProblemOptions options = WithScenarioObjective(scenario, requested);
   const io::ScenarioProblem& problem = scenario.problem;
   const bool exact = !problem.robot.empty() && !problem.world.empty() && options.rigid_check == RigidCheck::kExact;
   const io::ScenarioAssets assets = io::LoadScenarioAssets(scenario, !exact);
@@ -77,6 +97,8 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   query.check_start_and_goal = options.check_start_and_goal;
   query.explain_invalid = [&result](const Eigen::VectorXd& q) { return result.ExplainInvalid(q); };
   result.setup = ompl_bridge::MakeSimpleSetup(query, options);
+  if (problem.objective_threshold)  // OMPL.app's objective.threshold: planners may stop once it is met
+    result.setup->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(*problem.objective_threshold));
   return result;
 }
 

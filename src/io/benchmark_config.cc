@@ -247,7 +247,9 @@ BenchmarkConfig ReadBenchmarkConfig(const IniFile& ini, const std::vector<std::s
   // `[problem] objective` is OMPL.app's key; `pliant.objective` names the same choice.
   const std::string& problem_objective = config.scenario.problem.objective;
   if (!problem_objective.empty()) {
-    const std::vector<std::string> choices = {"auto", "weighted", "work", "integral"};
+    const std::vector<std::string> choices = {"auto",      "weighted",          "work",
+                                              "integral",  "length",            "max min clearance",
+                                              "max_min_clearance", "mechanical work", "mechanical_work"};
     const std::string where = config.scenario.source + ": [problem] objective = '" + problem_objective + "': ";
     if (std::find(choices.begin(), choices.end(), problem_objective) == choices.end())
       throw ConfigError(where + "pliant bench supports " + Join(choices), config.scenario.source, 0);

@@ -5,6 +5,10 @@
 
 #include <memory>
 
+#include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
+#include <ompl/base/objectives/MechanicalWorkOptimizationObjective.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
 #include <pliant/core/error.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 
@@ -17,7 +21,11 @@ ObjectiveKind ParseObjectiveKind(const std::string& name) {
   if (name == "weighted") return ObjectiveKind::kWeighted;
   if (name == "work") return ObjectiveKind::kWork;
   if (name == "integral") return ObjectiveKind::kIntegral;
-  throw ArgumentError("objective must be auto, weighted, work or integral, got '" + name + "'");
+  if (name == "length") return ObjectiveKind::kLength;
+  if (name == "max min clearance" || name == "max_min_clearance") return ObjectiveKind::kMaxMinClearance;
+  if (name == "mechanical work" || name == "mechanical_work") return ObjectiveKind::kMechanicalWork;
+  throw ArgumentError("objective must be auto, weighted, work, integral, length, max min clearance or mechanical "
+                      "work, got '" + name + "'");
 }
 
 std::string ToString(ObjectiveKind kind) {
@@ -26,6 +34,9 @@ std::string ToString(ObjectiveKind kind) {
     case ObjectiveKind::kWeighted: return "weighted";
     case ObjectiveKind::kWork: return "work";
     case ObjectiveKind::kIntegral: return "integral";
+    case ObjectiveKind::kLength: return "length";
+    case ObjectiveKind::kMaxMinClearance: return "max_min_clearance";
+    case ObjectiveKind::kMechanicalWork: return "mechanical_work";
   }
   return "?";
 }
@@ -45,6 +56,9 @@ ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const 
     case ObjectiveKind::kWeighted: return std::make_shared<WeightedDeformationObjective>(si, cost, p, variant);
     case ObjectiveKind::kWork: return std::make_shared<DeformationWorkObjective>(si, cost);
     case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, cost);
+    case ObjectiveKind::kLength: return std::make_shared<ob::PathLengthOptimizationObjective>(si);
+    case ObjectiveKind::kMaxMinClearance: return std::make_shared<ob::MaximizeMinClearanceObjective>(si);
+    case ObjectiveKind::kMechanicalWork: return std::make_shared<ob::MechanicalWorkOptimizationObjective>(si);
     case ObjectiveKind::kAuto: break;
   }
   throw ArgumentError("MakeDeformationObjective: resolve ObjectiveKind::kAuto first (ResolveObjective)");

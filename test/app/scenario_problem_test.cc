@@ -2,6 +2,7 @@
 #include <pliant/app/scenario_problem.h>
 
 #include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -83,6 +84,22 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   const io::Scenario sampler = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:sampler=bridge_test"});
   const auto si = MakeDeformationProblem(sampler, ProblemOptions{}).setup->getSpaceInformation();
   EXPECT_NE(dynamic_cast<ompl::base::BridgeTestValidStateSampler*>(si->allocValidStateSampler().get()), nullptr);
+  // OMPL.app's objective and objective.threshold keys: the objective fills --objective auto, a
+  // contradicting explicit one is an error.
+  const io::Scenario length = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=length",
+                                                                           "problem:objective.threshold=0.5"});
+  const DeformationProblem by_length = MakeDeformationProblem(length, ProblemOptions{});
+  EXPECT_EQ(by_length.objective, ompl_bridge::ObjectiveKind::kLength);
+  const auto objective = by_length.setup->getOptimizationObjective();
+  EXPECT_NE(dynamic_cast<const ompl::base::PathLengthOptimizationObjective*>(objective.get()), nullptr);
+  EXPECT_EQ(objective->getCostThreshold().value(), 0.5);
+  ProblemOptions work;
+  work.objective = ompl_bridge::ObjectiveKind::kWork;
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(length, work), "contradicts [problem] objective = length");
+  const io::Scenario clearance = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=max min clearance"});
+  EXPECT_EQ(MakeDeformationProblem(clearance, ProblemOptions{}).objective, ompl_bridge::ObjectiveKind::kMaxMinClearance);
+  const io::Scenario unknown = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=smoothness"});
+  EXPECT_THROW(MakeDeformationProblem(unknown, ProblemOptions{}), io::ConfigError);
   // Context keys OMPL knows are applied.
   const io::Scenario fraction =
       io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:longest_valid_segment_fraction=0.002"});

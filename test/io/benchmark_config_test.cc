@@ -319,10 +319,17 @@ TEST(BenchmarkConfigErrors, InlineScenarioAndReferenceTogether) {
             "dir/nowhere.cfg: no such scenario file (named at dir/b.cfg:2: [benchmark] pliant.scenario = 'nowhere.cfg')");
 }
 
-TEST(BenchmarkConfigErrors, ProblemObjectiveMustBeOurs) {
+// OMPL.app's objective names are taken (OMPL.app's AppBase and CFGBenchmark spellings); others
+// are refused naming the choices.
+TEST(BenchmarkConfigErrors, ProblemObjectiveIsOursOrOmplApps) {
+  for (const char* name : {"length", "max min clearance", "mechanical_work"}) {
+    std::string text = Config();
+    text.insert(text.find("[pliant.grid]"), std::string("objective = ") + name + "\n");
+    EXPECT_EQ(Parse(text).benchmark.objective, name);
+  }
   std::string text = Config();
-  text.insert(text.find("[pliant.grid]"), "objective = length\n");
-  EXPECT_NE(ErrorOf([&] { Parse(text); }).find("[problem] objective = 'length': pliant bench supports"),
+  text.insert(text.find("[pliant.grid]"), "objective = smoothness\n");
+  EXPECT_NE(ErrorOf([&] { Parse(text); }).find("[problem] objective = 'smoothness': pliant bench supports"),
             std::string::npos);
   std::string work = Config("", "pliant.objective = integral\n");
   work.insert(work.find("[pliant.grid]"), "objective = work\n");

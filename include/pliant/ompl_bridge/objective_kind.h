@@ -20,9 +20,15 @@ enum class ObjectiveKind {
   kWeighted,  ///< WeightedDeformationObjective: (1−p)·length + p·deformation.
   kWork,      ///< DeformationWorkObjective (T-RRT compatible).
   kIntegral,  ///< DeformationIntegralObjective (∫ c ds).
+  // OMPL.app's `[problem] objective` values: OMPL's stock objectives, blind to deformation.
+  kLength,           ///< "length": ompl::base::PathLengthOptimizationObjective.
+  kMaxMinClearance,  ///< "max min clearance": MaximizeMinClearanceObjective (the checker's clearance).
+  kMechanicalWork,   ///< "mechanical work": MechanicalWorkOptimizationObjective (OMPL's, unit state cost).
 };
 
-/// "auto", "weighted", "work", "integral". @throws ArgumentError otherwise.
+/// "auto", "weighted", "work", "integral", and OMPL.app's "length", "max min clearance" and
+/// "mechanical work" (also with underscores, as OMPL.app's CFGBenchmark spells them).
+/// @throws ArgumentError otherwise.
 ObjectiveKind ParseObjectiveKind(const std::string& name);
 /// Inverse of ParseObjectiveKind.
 std::string ToString(ObjectiveKind kind);
