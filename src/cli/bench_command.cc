@@ -404,7 +404,10 @@ class PathKeeper {
 
  private:
   void Write(const BenchPlanner& planner, const std::string& tag, const std::string& path) const {
-    const std::string file = stem_ + "_" + planner.planner->getName() + "_" + tag + ".path";
+    std::string name = planner.planner->getName();
+    for (std::size_t at = name.find('*'); at != std::string::npos; at = name.find('*', at))
+      name.replace(at, 1, "star");  // "PRM*" → PRMstar: no glob characters in file names
+    const std::string file = stem_ + "_" + name + "_" + tag + ".path";
     WriteFileAtomically((dir_ / file).string(), [&](std::ostream& o) { o << path; });
   }
 

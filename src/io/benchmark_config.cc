@@ -42,7 +42,7 @@ std::string Resolve(const std::string& config, const std::string& path) {
 
 bool IsAliasChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
-         c == '.' || c == '+';
+         c == '.' || c == '+' || c == '*';  // '*': OMPL.app's own configs name "PRM*", "RRT*"
 }
 
 BenchmarkSettings ReadBenchmarkSection(const IniSection& s, const std::string& config_file) {
@@ -160,7 +160,7 @@ std::vector<BenchmarkPlanner> ReadPlannerSections(const IniFile& ini, const std:
       } else if (tail == "name") {
         const std::string alias = e.AsString();
         if (!std::all_of(alias.begin(), alias.end(), IsAliasChar))
-          e.Fail("a planner name may use letters, digits and _ - . + only");
+          e.Fail("a planner name may use letters, digits and _ - . + * only");
         last_of(e, head).alias = alias;
       } else if (tail.rfind("pliant.", 0) == 0) {
         // pliant's per-config keys; everything else after `<planner>.` is an OMPL parameter.

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <ompl/geometric/planners/AnytimePathShortening.h>
 #include <ompl/geometric/planners/cforest/CForest.h>
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
@@ -55,6 +56,59 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
+
+// OMPL 1.5.2's AnytimePathShortening with a checked `planners` parameter: its setPlanners skips
+// an unknown planner name with only a log message and then dereferences an empty list when that
+// name carries parameters (and an empty list, its own getter's value before setup, crashes the
+// same way); and its getter writes the KPIECE family as getName() does ("LBKPIECE1"), which its
+// setter does not take. Here the getter's names are read back, an unknown name or a malformed
+// parameter is an error, and an empty list means "num_planners default planners", as before any
+// list was set.
+class CheckedAnytimePathShortening final : public og::AnytimePathShortening {
+ public:
+  explicit CheckedAnytimePathShortening(const ob::SpaceInformationPtr& si) : AnytimePathShortening(si) {
+    Planner::declareParam<std::string>("planners", this, &CheckedAnytimePathShortening::SetPlannerList,
+                                       &AnytimePathShortening::getPlanners);
+  }
+
+ private:
+  void SetPlannerList(const std::string& list) {
+    static const char* const kKnown[] = {"BFMT",        "BiEST",   "BiTRRT",   "BITstar",   "BKPIECE",    "EST",
+                                         "FMT",         "KPIECE",  "LazyLBTRRT", "LazyPRM", "LazyPRMstar", "LazyRRT",
+                                         "LBKPIECE",    "LBTRRT",  "PDST",     "PRM",       "PRMstar",    "ProjEST",
+                                         "RRT",         "RRTConnect", "RRTstar", "RRTXstatic", "SBL",      "SPARS",
+                                         "SPARStwo",    "SST",     "STRIDE",   "TRRT"};
+    if (list.empty()) {
+      planners_.clear();
+      return;
+    }
+    std::string accepted;  // the list with the getter's planner names in the setter's spelling
+    std::size_t begin = 0;
+    while (begin <= list.size()) {
+      const std::size_t end = std::min(list.find(',', begin), list.size());
+      const std::string item = list.substr(begin, end - begin);
+      const std::size_t bracket = item.find('[');
+      std::string name = item.substr(0, bracket);
+      if (name == "KPIECE1" || name == "BKPIECE1" || name == "LBKPIECE1") name.pop_back();
+      accepted += (accepted.empty() ? "" : ",") + name + (bracket == std::string::npos ? "" : item.substr(bracket));
+      PLIANT_THROW_UNLESS(std::find(std::begin(kKnown), std::end(kKnown), name) != std::end(kKnown),
+                          "aps: planners: unknown planner '" << name << "' in '" << list << "'");
+      if (bracket != std::string::npos) {
+        PLIANT_THROW_UNLESS(item.back() == ']', "aps: planners: '" << item << "' lacks its closing ']'");
+        std::size_t p = bracket + 1;
+        while (p < item.size() - 1) {
+          const std::size_t q = std::min(item.find(' ', p), item.size() - 1);
+          const std::string kv = item.substr(p, q - p);
+          PLIANT_THROW_UNLESS(kv.empty() || (kv.find('=') != std::string::npos && kv.front() != '='),
+                              "aps: planners: parameter '" << kv << "' of " << name << " is not KEY=VALUE");
+          p = q + 1;
+        }
+      }
+      begin = end + 1;
+    }
+    setPlanners(accepted);
+  }
+};
 
 std::string Lowercase(const std::string& s) {
   std::string out = s;
@@ -124,6 +178,7 @@ PlannerRegistry PlannerRegistry::Default() {
   r.Register("prrt", Make<og::pRRT>());
   r.Register("psbl", Make<og::pSBL>());
   r.Register("cforest", Make<og::CForest>());
+  r.Register("aps", Make<CheckedAnytimePathShortening>());  // OMPL.app's benchmark configs use it
   r.Register("deformationastar", &DeformationAStarPlanner::Allocate);
   r.Register("gradienttrrt", &GradientTrrtPlanner::Allocate);
   return r;

@@ -65,6 +65,20 @@ TEST_F(PlannerRegistryTest, UnknownParameterListsThePlannersParameters) {
   EXPECT_NE(m.find("frontier_threshold"), std::string::npos) << m;
 }
 
+// OMPL.app's "aps" (AnytimePathShortening): its planner list is checked (OMPL 1.5.2 would log an
+// unknown name and crash on its parameters) and reads back its own getter's spelling.
+TEST_F(PlannerRegistryTest, AnytimePathShorteningChecksItsPlannerList) {
+  for (const char* bad : {"RRTConnect,Nope", "Nope[range=1]", "RRTConnect[range]", "RRT[range=1"})
+    EXPECT_THROW(registry_.Allocate("aps", p_->si, {{"planners", bad}}), std::invalid_argument) << bad;
+  const ob::PlannerPtr aps = registry_.Allocate("aps", p_->si, {{"planners", "RRTConnect[range=0.5],LBKPIECE1"}});
+  std::string list;
+  ASSERT_TRUE(aps->params().getParam("planners", list));
+  EXPECT_EQ(list.rfind("RRTConnect[", 0), 0u) << list;
+  EXPECT_NE(list.find("range=0.5"), std::string::npos) << list;
+  EXPECT_NE(list.find(",LBKPIECE1"), std::string::npos) << list;
+  EXPECT_NO_THROW(registry_.Allocate("aps", p_->si, {{"planners", list}, {"num_planners", "2"}}));
+}
+
 TEST_F(PlannerRegistryTest, BadValueNamesPlannerKeyAndValue) {
   // ompl::stod throws std::runtime_error out of setParam for these.
   for (const char* bad : {"abc", "0.5x", "1e"}) {
