@@ -88,7 +88,7 @@ std::vector<PathLine> ReadPathFile(const std::string& path, std::string* header)
   return rows;
 }
 
-[[noreturn]] void FailAt(const std::string& path, int line, const std::string& problem) {
+[[noreturn]] void FailAtLine(const std::string& path, int line, const std::string& problem) {
   throw io::FileError(path, "line " + std::to_string(line) + ": " + problem);
 }
 
@@ -100,23 +100,23 @@ Eigen::Isometry3d RigidPose(const PathLine& row, model::RigidBodySpace space, bo
   Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
   const std::vector<double>& v = row.values;
   if (csv) {
-    if (v.size() < 8) FailAt(path, row.line, "expected index,x,y,z,qw,qx,qy,qz,… (" + std::to_string(v.size()) + " values)");
+    if (v.size() < 8) FailAtLine(path, row.line, "expected index,x,y,z,qw,qx,qy,qz,… (" + std::to_string(v.size()) + " values)");
     X.translation() << v[1], v[2], v[3];
     q = Eigen::Quaterniond(v[4], v[5], v[6], v[7]);
   } else if (space == model::RigidBodySpace::kSE3) {
-    if (v.size() != 7) FailAt(path, row.line, "an SE(3) state is x y z qx qy qz qw, got " + std::to_string(v.size()) + " values");
+    if (v.size() != 7) FailAtLine(path, row.line, "an SE(3) state is x y z qx qy qz qw, got " + std::to_string(v.size()) + " values");
     X.translation() << v[0], v[1], v[2];
     q = Eigen::Quaterniond(v[6], v[3], v[4], v[5]);
   } else if (space == model::RigidBodySpace::kSE2) {
-    if (v.size() != 3) FailAt(path, row.line, "an SE(2) state is x y yaw, got " + std::to_string(v.size()) + " values");
+    if (v.size() != 3) FailAtLine(path, row.line, "an SE(2) state is x y yaw, got " + std::to_string(v.size()) + " values");
     X.translation() << v[0], v[1], plane_z;
     q = Eigen::Quaterniond(Eigen::AngleAxisd(v[2], Eigen::Vector3d::UnitZ()));
   } else {
-    if (v.size() != 3) FailAt(path, row.line, "an R^3 state is x y z, got " + std::to_string(v.size()) + " values");
+    if (v.size() != 3) FailAtLine(path, row.line, "an R^3 state is x y z, got " + std::to_string(v.size()) + " values");
     X.translation() << v[0], v[1], v[2];
   }
   // Files print quaternions to a few digits: accept a norm within 1e-3 of 1 and normalise.
-  if (!(std::abs(q.norm() - 1.0) < 1e-3)) FailAt(path, row.line, "the quaternion's norm is not 1");
+  if (!(std::abs(q.norm() - 1.0) < 1e-3)) FailAtLine(path, row.line, "the quaternion's norm is not 1");
   X.linear() = q.normalized().toRotationMatrix();
   return X;
 }
@@ -210,7 +210,7 @@ int RunValidate(const ValidateOptions& options, const std::string& argv0) {
     const int n = problem.tree->num_positions();
     verdicts = CheckStates(problem, rows, [&](const PathLine& row, ob::State* state) {
       if (static_cast<int>(row.values.size()) != n + 1)
-        FailAt(options.path, row.line,
+        FailAtLine(options.path, row.line,
                "expected index and " + std::to_string(n) + " joint positions, got " + std::to_string(row.values.size()) +
                    " values");
       problem.map->FromConfiguration(Eigen::Map<const Eigen::VectorXd>(row.values.data() + 1, n), state);
