@@ -3,3 +3,5 @@
 pliant_add_test(app_scenario_problem_test scenario_problem_test.cc LIBS pliant::app)
 # The Panda soft-reach robot scenario (shared data; skips when absent).
 pliant_add_test(app_robot_problem_test robot_problem_test.cc LIBS pliant::app)
+# The motion validator and every objective agree on which motions exist (random motions).
+pliant_add_test(app_motion_cost_consistency_test motion_cost_consistency_test.cc LIBS pliant::app)
