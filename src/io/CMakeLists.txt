@@ -4,7 +4,8 @@ add_library(pliant_io
   calibration_samples.cc
   ini_file.cc
   scenario.cc
-  scenario_problem.cc)
+  scenario_problem.cc
+  xml_depth.cc)
 add_library(pliant::io ALIAS pliant_io)
 set_target_properties(pliant_io PROPERTIES EXPORT_NAME io OUTPUT_NAME pliant_io)
 target_link_libraries(pliant_io PUBLIC pliant)

@@ -20,6 +20,8 @@
 
 #include <pliant/core/error.h>
 
+#include "xml_depth.h"
+
 namespace pliant::io {
 namespace {
 
@@ -232,6 +234,10 @@ std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& 
   const MeshFormat& format = FormatOf(path);
   CheckFile(path, options);
   if (std::strcmp(format.extension, ".stl") == 0) CheckStlComplete(path);
+  if (std::strcmp(format.extension, ".dae") == 0) {  // before assimp, whose recursion a deep file overflows
+    std::ifstream in(path, std::ios::binary);
+    internal::CheckXmlDepth(in, path);
+  }
 
   Assimp::Importer importer;
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

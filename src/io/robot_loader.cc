@@ -24,6 +24,8 @@
 
 #include <pliant/io/file_error.h>
 
+#include "xml_depth.h"
+
 namespace pliant::io {
 namespace {
 
@@ -137,6 +139,8 @@ std::string ReadUrdfFile(const std::string& path) {
   const std::size_t nul = xml.find('\0');
   if (nul != std::string::npos)
     FailFile(path, "file contains a NUL byte at offset " + std::to_string(nul) + " (not a text URDF)");
+  std::istringstream scan(xml);
+  internal::CheckXmlDepth(scan, path);  // before TinyXML, whose recursion a deep file overflows
   return xml;
 }
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,24 @@ TEST(LoadOmplAppRobotMesh, CentreIsTheVertexMeanAfterOmplAppsSteps) {
   EXPECT_EQ(robot.mesh.num_triangles(), 4u);
   EXPECT_TRUE(model::ComputeBounds(robot.mesh).center().isApprox(Eigen::Vector3d::Constant(0.5), 1e-12));
   EXPECT_THROW(LoadOmplAppRobotMesh(Mesh("missing.ply")), FileError);
+}
+
+// A Collada file nesting 20 000 <node> elements overflowed assimp's recursive reader (issue 11);
+// it is refused before assimp sees it.
+TEST(LoadTriangleMesh, DeeplyNestedColladaIsRefusedBeforeAssimp) {
+  std::string text = "<?xml version=\"1.0\"?><COLLADA version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">";
+  for (int i = 0; i < 20000; ++i) text += "<node>";
+  for (int i = 0; i < 20000; ++i) text += "</node>";
+  text += "</visual_scene></library_visual_scenes></COLLADA>";
+  const std::string path = (std::filesystem::temp_directory_path() / "pliant_deep.dae").string();
+  std::ofstream(path) << text;
+  try {
+    LoadTriangleMesh(path);
+    ADD_FAILURE() << "no error";
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.path(), path);
+    EXPECT_NE(std::string(e.what()).find("nested deeper than 1000 levels"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LoadTriangleMesh, ScaleForUnitlessFormats) {

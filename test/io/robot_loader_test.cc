@@ -177,6 +177,37 @@ TEST(LoadRobot, EveryBrokenFileGivesAClearErrorNamingTheFile) {
   PLIANT_EXPECT_THROWS_MESSAGE(LoadRobot(kUrdfDir), FileError, "is a directory");
 }
 
+// Hostile nesting is refused before TinyXML, whose recursion 50 000 levels overflow (issue 11);
+// comments, CDATA and quoted attribute values that look like tags do not count, and the limit
+// (1000 levels, docs/limits.md) is exact.
+TEST(LoadRobot, DeeplyNestedXmlIsRefusedBeforeParsing) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const std::string path = (dir / name).string();
+    std::ofstream(path) << text;
+    return path;
+  };
+  const std::string link = "<link name=\"base\"/>";
+  const auto nested = [](int levels) {
+    std::string open, close;
+    for (int i = 0; i < levels; ++i) open += "<x>", close += "</x>";
+    return open + close;
+  };
+  const std::string deep = write("pliant_deep.urdf", "<robot name=\"r\">" + link + nested(50000) + "</robot>");
+  PLIANT_EXPECT_THROWS_MESSAGE(LoadRobot(deep), FileError, "XML elements nested deeper than 1000 levels");
+  // <robot> is level 1: 999 more levels load (urdfdom ignores unknown elements), 1000 do not.
+  EXPECT_NO_THROW(LoadRobot(write("pliant_999.urdf", "<robot name=\"r\">" + link + nested(999) + "</robot>")));
+  EXPECT_THROW(LoadRobot(write("pliant_1000.urdf", "<robot name=\"r\">" + link + nested(1000) + "</robot>")),
+               FileError);
+  std::string lookalikes = "<?xml version=\"1.0\"?><!DOCTYPE robot><robot name=\"r\">";
+  lookalikes += "<!-- " + nested(2000).substr(0, 6000) + " -->";
+  lookalikes += "<link name=\"base\"><visual><geometry><box size=\"1 1 1\"/></geometry></visual></link>";
+  lookalikes += "<x a=\"<y> /> <z>\" b='>'/>";
+  for (int i = 0; i < 2000; ++i) lookalikes += "<x/>";
+  lookalikes += "</robot>";
+  EXPECT_NO_THROW(LoadRobot(write("pliant_lookalikes.urdf", lookalikes)));
+}
+
 TEST(LoadRobot, MissingMeshFilesMayBeAllowed) {
   RobotLoaderOptions options = FixtureOptions();
   options.require_mesh_files = false;
