@@ -5,10 +5,48 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <sstream>
+#include <string>
 
 #include <pliant/core/error.h>
 
 namespace pliant::cli {
+namespace {
+
+// A check that the value parses as a number (core::ParseDouble) and satisfies `ok`; `name` is
+// what --help shows, `rule` completes "must be …".
+CLI::Validator NumberCheck(const std::string& name, const std::string& rule, std::function<bool(double)> ok) {
+  return CLI::Validator(
+      [rule, ok](std::string& text) -> std::string {
+        double v = 0.0;
+        const core::NumberStatus status = core::ParseDouble(text, &v);
+        if (status != core::NumberStatus::kOk) return std::string(core::Describe(status, false)) + ", got '" + text + "'";
+        return ok(v) ? std::string() : "must be " + rule + ", got " + text;
+      },
+      name);
+}
+
+std::string Short(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+CLI::Validator Positive() {
+  return NumberCheck("> 0", "> 0", [](double v) { return v > 0.0; });
+}
+
+CLI::Validator NonNegative() {
+  return NumberCheck(">= 0", ">= 0", [](double v) { return v >= 0.0; });
+}
+
+CLI::Validator InRange(double lo, double hi) {
+  const std::string range = "in [" + Short(lo) + ", " + Short(hi) + "]";
+  return NumberCheck(range, range, [lo, hi](double v) { return v >= lo && v <= hi; });
+}
 
 std::vector<double> ParseParetoWeights(const std::string& text) {
   const auto number = [&](const std::string& part, const char* what) {

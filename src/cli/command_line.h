@@ -39,6 +39,13 @@ T ParseNumberOption(const std::string& name, const std::string& text) {
   return value;
 }
 
+/// CLI11 checks with short messages for numeric options ("must be > 0, got -1"; CLI11's own
+/// PositiveNumber prints the whole double range): a value must parse as ParseNumberOption
+/// reads it ("expected a number, got 'abc'") and be > 0, >= 0, or in [lo, hi].
+CLI::Validator Positive();
+CLI::Validator NonNegative();
+CLI::Validator InRange(double lo, double hi);
+
 /// Adds a numeric option `name` (CLI11 syntax, e.g. "--time,-t") to `app` that stores into
 /// `target` the value ParseNumberOption<T> reads. Chain ->check(...) for ranges and
 /// ->capture_default_str() to show target's current value in --help, as with add_option.

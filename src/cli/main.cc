@@ -46,10 +46,10 @@ Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
   cmd->add_option("--variant", plan.variant, "deformation term of the weighted objective: swept | per_state")
       ->capture_default_str();
   AddNumberOption(cmd, "--p", plan.p, "Pareto weight p of (1-p)*length + p*deformation")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(InRange(0.0, 1.0))
       ->capture_default_str();
   AddNumberOption(cmd, "--seed", plan.seed, "OMPL random seed")->capture_default_str();
-  AddNumberOption(cmd, "--time", plan.time, "Planning time limit, seconds")->check(CLI::PositiveNumber)->capture_default_str();
+  AddNumberOption(cmd, "--time", plan.time, "Planning time limit, seconds")->check(Positive())->capture_default_str();
   cmd->add_option("--out", plan.out_dir, "Write path.csv, scene.svg and scene.ply into this folder");
   cmd->add_flag("--json", plan.json, "Print exactly one JSON object on stdout");
   cmd->add_flag("--verbose,-v", plan.verbose, "Show OMPL's log on stderr");
@@ -75,8 +75,8 @@ Subcommand AddPlanners(CLI::App& app) {
 Subcommand AddBench(CLI::App& app, BenchOptions& bench, const std::string& argv0) {
   CLI::App* cmd = app.add_subcommand("bench", "Benchmark planners on a config; write an OMPL .log");
   cmd->add_option("config", bench.config, "Benchmark config (.cfg, docs/benchmarking.md)")->required();
-  AddNumberOption(cmd, "--runs", bench.runs, "Runs per planner config (replaces run_count)")->check(CLI::PositiveNumber);
-  AddNumberOption(cmd, "--time", bench.time, "Seconds per run (replaces time_limit)")->check(CLI::PositiveNumber);
+  AddNumberOption(cmd, "--runs", bench.runs, "Runs per planner config (replaces run_count)")->check(Positive());
+  AddNumberOption(cmd, "--time", bench.time, "Seconds per run (replaces time_limit)")->check(Positive());
   cmd->add_option("--out", bench.out, "Log file (default: <output>/<config stem>.log)");
   cmd->add_option("--shard", bench.shard, "Run only shard I of N (I/N): global run index mod N == I-1");
   cmd->add_option("--define,-D", bench.defines, "Override SECTION:KEY=VALUE (repeatable)");
@@ -136,7 +136,7 @@ Subcommand AddCalibrate(CLI::App& app, CalibrateOptions& calibrate) {
   cmd->add_option("samples", calibrate.samples, "Samples CSV (docs/file_formats.md)")->required();
   cmd->add_option("--paths", calibrate.paths, "Paths whose factors form the final factor (a,b,...)")->delimiter(',');
   AddNumberOption(cmd, "--noise-floor", calibrate.noise_floor, "Subtracted from |measured|, clamped at 0")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegative());
   cmd->add_flag("--json", calibrate.json, "Print exactly one JSON object on stdout");
   return {cmd, [&calibrate] { return RunCalibrate(calibrate); }};
 }
@@ -178,6 +178,26 @@ int main(int argc, char** argv) {
       AddBenchRun(app, o.bench_run, o.bench_run_seed), AddVoxelize(app, o.voxelize),
       AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate),
       AddValidate(app, o.validate, argv0)};
-  CLI11_PARSE(app, argc, argv);
+  if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"
+    std::string known;
+    bool found = false;
+    for (const Subcommand& c : commands) {
+      found = found || c.app->get_name() == argv[1];
+      if (!c.app->get_group().empty()) known += (known.empty() ? "" : ", ") + c.app->get_name();
+    }
+    if (!found) {
+      std::cerr << "pliant: error: unknown command '" << argv[1] << "' (commands: " << known << ")" << std::endl;
+      return 1;
+    }
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help: usage on stdout, exit 0
+    // Every usage error exits 1 with the tool's prefix, like every other error (CLI11's own
+    // codes are 100 and up).
+    std::cerr << "pliant: error: " << e.what() << "\nRun with --help for more information." << std::endl;
+    return 1;
+  }
   return RunParsed(commands);
 }

@@ -115,5 +115,19 @@ TEST(CommandLineTest, RejectsBadWeightRanges) {
   PLIANT_EXPECT_THROWS_MESSAGE(ParseParetoWeights("0:0:1"), std::invalid_argument, "STEP must be > 0");
 }
 
+// The range checks give short messages and read numbers with the strict parser.
+TEST(CommandLineTest, RangeChecksGiveShortMessages) {
+  const auto message = [](const CLI::Validator& v, std::string text) { return v(text); };
+  EXPECT_EQ(message(Positive(), "0.5"), "");
+  EXPECT_EQ(message(Positive(), "0"), "must be > 0, got 0");
+  EXPECT_EQ(message(NonNegative(), "0"), "");
+  EXPECT_EQ(message(NonNegative(), "-1e-9"), "must be >= 0, got -1e-9");
+  EXPECT_EQ(message(InRange(0.0, 1.0), "1"), "");
+  EXPECT_EQ(message(InRange(0.0, 1.0), "1.5"), "must be in [0, 1], got 1.5");
+  EXPECT_NE(message(Positive(), "abc").find("got 'abc'"), std::string::npos);
+  EXPECT_NE(message(Positive(), "0x10").find("got '0x10'"), std::string::npos);
+  EXPECT_NE(message(Positive(), "nan").find("got 'nan'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pliant::cli

@@ -193,8 +193,33 @@ TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
     EXPECT_EQ(run.exit_code, 1) << c.args << "\n" << run.out;
     EXPECT_NE(run.out.find(c.expected), std::string::npos) << c.args << "\n" << run.out;
   }
-  const CliRun help = RunPliant("plan --p 2", true);  // CLI11 range check
-  EXPECT_NE(help.exit_code, 0);
+}
+
+// Usage errors exit 1 with the tool's prefix and a short message, as every other error (CLI11's
+// own codes are 100 and up, and its range checks print the whole double range); --help exits 0.
+TEST(PliantCli, UsageErrorsExitOneWithAShortMessage) {
+  const struct {
+    std::string args, expected;
+  } cases[] = {
+      {"frobnicate", "pliant: error: unknown command 'frobnicate' (commands: plan, info"},
+      {"plan --time abc", "pliant: error: --time: expected a number, got 'abc'"},
+      {"plan --time -1", "pliant: error: --time: must be > 0, got -1"},
+      {"plan --p 2", "pliant: error: --p: must be in [0, 1], got 2"},
+      {"plan --seed -1", "pliant: error: --seed: expected an integer, got '-1'"},
+      {"plan --nope", "pliant: error: The following argument was not expected: --nope"},
+      {"bench --runs 0 x.cfg", "pliant: error: --runs: must be > 0, got 0"},
+      {"calibrate x.csv --noise-floor -2", "pliant: error: --noise-floor: must be >= 0, got -2"},
+      {"bench", "pliant: error: config is required"},
+  };
+  for (const auto& c : cases) {
+    const CliRun run = RunPliant(c.args, /*fold_stderr=*/true);
+    EXPECT_EQ(run.exit_code, 1) << c.args << "\n" << run.out;
+    EXPECT_NE(run.out.find(c.expected), std::string::npos) << c.args << "\n" << run.out;
+    EXPECT_LT(run.out.size(), 300u) << c.args << "\n" << run.out;
+  }
+  const CliRun help = RunPliant("plan --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--planner"), std::string::npos);
 }
 
 }  // namespace
