@@ -132,8 +132,9 @@ VertexKey KeyOf(const Eigen::Vector3d& p) {
 
 class SceneReader {
  public:
-  SceneReader(const std::string& path, const aiScene& scene, const MeshLoadOptions& options)
-      : path_(path), scene_(scene), options_(options) {}
+  /// With `mean_wanted`, Collect also sums every vertex for VertexMean (OMPL.app robots only).
+  SceneReader(const std::string& path, const aiScene& scene, const MeshLoadOptions& options, bool mean_wanted)
+      : path_(path), scene_(scene), options_(options), mean_wanted_(mean_wanted) {}
 
   /// Counts triangles and vertices over node instances, refusing oversized scenes.
   void CheckCounts(const aiNode& node, int depth) {
@@ -165,7 +166,7 @@ class SceneReader {
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
       const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[m]];
       if (mesh.mVertices == nullptr && mesh.mNumVertices > 0) throw FileError(path_, "a mesh has no vertex array");
-      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {  // every vertex, as OMPL.app's scene::extractVertices
+      for (unsigned v = 0; mean_wanted_ && v < mesh.mNumVertices; ++v) {  // every vertex, as OMPL.app's scene::extractVertices
         const aiVector3D& q = mesh.mVertices[v];
         vertex_sum_ += X_FN * Eigen::Vector3d(q.x, q.y, q.z);
       }
@@ -208,6 +209,7 @@ class SceneReader {
   const std::string& path_;
   const aiScene& scene_;
   const MeshLoadOptions& options_;
+  bool mean_wanted_;
   Eigen::Vector3d vertex_sum_ = Eigen::Vector3d::Zero();
   std::int64_t vertex_count_ = 0;
   std::int64_t triangles_ = 0;
@@ -257,7 +259,7 @@ std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& 
     throw FileError(path, std::string("the file is not a valid ") + format.extension + " file (assimp read it with '" +
                               importer_name.C_Str() + "')");
 
-  SceneReader reader(path, *scene, options);
+  SceneReader reader(path, *scene, options, vertex_mean != nullptr);
   reader.CheckCounts(*scene->mRootNode, 0);
   // X_FA: the output frame F from assimp's frame A. Collada arrives in assimp's Y-up frame
   // (assimp 5.2 has already rotated Z_UP/X_UP scenes there and applied <unit meter>); a fixed
