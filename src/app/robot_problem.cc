@@ -46,6 +46,7 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
   query.goal_name = "goal.q";
   query.bounds_name = "the joint limits of '" + problem.tree->name() + "'";
   query.check_start_and_goal = options.check_start_and_goal;
+  for (const auto& [key, value] : options.ompl_context) query.AddContext(key, value);
   query.explain_invalid = [&problem](const Eigen::VectorXd& q) { return problem.ExplainInvalid(q); };
   ompl_bridge::ObjectiveOptions objective = options;
   objective.variant = deform::PathCostVariant::kPerState;

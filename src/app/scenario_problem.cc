@@ -87,12 +87,8 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   query.start = result.map.pose_map().FromPose(problem.start.ToIsometry());
   query.goal = result.map.pose_map().FromPose(problem.goal.ToIsometry());
   query.threshold = problem.threshold;
-  for (const auto& [key, value] : problem.ompl_context) {
-    if (key == "sampler")
-      query.valid_state_sampler = value;  // OMPL.app's valid-state sampler, not a SpaceInformation parameter
-    else
-      query.space_params.emplace_back(key, value);
-  }
+  for (const auto& [key, value] : problem.ompl_context) query.AddContext(key, value);
+  for (const auto& [key, value] : options.ompl_context) query.AddContext(key, value);
   query.bounds_name = "the planning volume";
   query.check_start_and_goal = options.check_start_and_goal;
   query.explain_invalid = [&result](const Eigen::VectorXd& q) { return result.ExplainInvalid(q); };

@@ -338,7 +338,7 @@ io::BenchmarkLog LogHeader(const io::BenchmarkConfig& config, const std::vector<
                     {"shards", "INTEGER", std::to_string(shard.count)}};
   std::ostringstream setup_text;
   setup_text << "pliant bench " << config.source << " (scenario " << config.scenario.source << ")\n";
-  if (!built.empty()) built.front().problem.setup->print(setup_text);
+  if (!built.empty()) built.front().setup().print(setup_text);
   setup_text << "Properties of benchmarked planners:\n";
   log_index->assign(built.size(), 0);
   for (std::size_t k = 0; k < built.size(); ++k) {

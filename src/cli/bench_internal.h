@@ -7,21 +7,39 @@
 #include <cstddef>
 #include <map>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 
-#include <pliant/io/benchmark_config.h>
+#include <pliant/app/robot_problem.h>
 #include <pliant/app/scenario_problem.h>
+#include <pliant/io/benchmark_config.h>
 
 namespace pliant::cli {
 
+/// What a benchmark plans: a rigid body among boxes and meshes, or a URDF arm (a robot scenario).
+using BenchProblem = std::variant<app::DeformationProblem, app::RobotProblem>;
+
 /// One planner config of a benchmark, built and set up: its problem and its planner.
 struct BenchPlanner {
-  app::DeformationProblem problem;    ///< Scenario with the config's `problem.*` context.
+  BenchProblem problem;                       ///< Scenario with the config's `problem.*` context.
   ompl::base::PlannerPtr planner;             ///< Allocated, parameters set, alias applied, set up.
   std::string log_name;                       ///< "geometric_" + planner name, as OMPL's Benchmark.
   std::map<std::string, std::string> common;  ///< Planner + SpaceInformation params, objective.
+
+  /// The problem's SimpleSetup (planner installed).
+  ompl::geometric::SimpleSetup& setup() const {
+    return *std::visit([](const auto& p) { return p.setup; }, problem);
+  }
+  /// The objective the problem installed.
+  ompl_bridge::ObjectiveKind objective() const {
+    return std::visit([](const auto& p) { return p.objective; }, problem);
+  }
+  /// app::EvaluatePath of the problem.
+  ompl_bridge::PathReport Evaluate(const ompl::geometric::PathGeometric& path) const {
+    return std::visit([&](const auto& p) { return app::EvaluatePath(p, path); }, problem);
+  }
 };
 
 /// The registry's planner names (the `[planner]` keys a config may use).

@@ -42,21 +42,6 @@ static_assert(static_cast<int>(io::RunStatus::kExactSolution) == ob::PlannerStat
   throw io::ConfigError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + problem, file, line);
 }
 
-// The scenario with the config's `problem.*` context applied (objective.threshold excluded).
-io::Scenario WithContext(const io::Scenario& scenario, const io::BenchmarkPlanner& p) {
-  io::Scenario s = scenario;
-  for (const io::BenchmarkSetting& c : p.context) {
-    if (c.key == "objective.threshold") continue;
-    auto& context = s.problem.ompl_context;
-    auto it = std::find_if(context.begin(), context.end(), [&](const auto& kv) { return kv.first == c.key; });
-    if (it != context.end())
-      it->second = c.value;
-    else
-      context.emplace_back(c.key, c.value);
-  }
-  return s;
-}
-
 deform::PathCostVariant Variant(const std::string& name) {
   return name == "per_state" ? deform::PathCostVariant::kPerState : deform::PathCostVariant::kSweptOnce;
 }
@@ -87,9 +72,12 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   options.planner_name = p.planner;
   options.p = p.p.value_or(b.p);  // `<planner>.pliant.p` wins over `[benchmark] pliant.p`
   options.variant = Variant(b.variant);
-  const auto make_problem = [&]() {
+  for (const io::BenchmarkSetting& c : p.context)
+    if (c.key != "objective.threshold") options.ompl_context.emplace_back(c.key, c.value);
+  const auto make_problem = [&]() -> BenchProblem {
     try {
-      return app::MakeDeformationProblem(WithContext(config.scenario, p), options);
+      if (config.robot) return app::MakeRobotProblem(*config.robot, options);
+      return app::MakeDeformationProblem(config.scenario, options);
     } catch (const ConfigError&) {
       throw;
     } catch (const FileError&) {  // a missing mesh is the mesh file's error, not the config's
@@ -99,13 +87,13 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
     }
   };
   BenchPlanner result{make_problem(), nullptr, "", {}};
-  if (p.p && result.problem.objective != ompl_bridge::ObjectiveKind::kWeighted)
+  if (p.p && result.objective() != ompl_bridge::ObjectiveKind::kWeighted)
     FailAt(p.file, p.p_line,
            "[planner] " + p.planner + ".pliant.p = '" + FormatNumber(*p.p) +
                "': p weighs the weighted objective, but this config uses the " +
-               ompl_bridge::ToString(result.problem.objective) +
+               ompl_bridge::ToString(result.objective()) +
                " objective (set [benchmark] pliant.objective = weighted)");
-  og::SimpleSetup& setup = *result.problem.setup;
+  og::SimpleSetup& setup = result.setup();
   std::optional<double> threshold = config.scenario.problem.objective_threshold;
   for (const io::BenchmarkSetting& c : p.context)
     if (c.key == "objective.threshold") threshold = core::ParseDouble(c.value).value();  // checked by the reader
@@ -133,10 +121,10 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   result.log_name = "geometric_" + result.planner->getName();
   result.planner->params().getParams(result.common);
   si->params().getParams(result.common);
-  result.common["objective"] = ompl_bridge::ToString(result.problem.objective);
-  if (result.problem.objective == ompl_bridge::ObjectiveKind::kWeighted) {
+  result.common["objective"] = ompl_bridge::ToString(result.objective());
+  if (result.objective() == ompl_bridge::ObjectiveKind::kWeighted) {
     result.common["objective.p"] = FormatNumber(options.p);
-    result.common["objective.variant"] = b.variant;
+    result.common["objective.variant"] = config.robot ? "per_state" : b.variant;  // arms charge per state
   }
   if (threshold) result.common["objective.threshold"] = FormatNumber(*threshold);
   return result;
@@ -161,9 +149,9 @@ void LimitAddressSpace(double mem_limit_mb) {
 // The "solution" object of a run with a path: the planner's own path (no simplification, so
 // the cost is the planner's result) measured by pliant, plus OMPL's path properties.
 nlohmann::json SolutionJson(const BenchPlanner& bench, bool exact, bool save_path) {
-  og::SimpleSetup& setup = *bench.problem.setup;
+  og::SimpleSetup& setup = bench.setup();
   og::PathGeometric& path = setup.getSolutionPath();
-  const ompl_bridge::PathReport report = app::EvaluatePath(bench.problem, path);
+  const ompl_bridge::PathReport report = bench.Evaluate(path);
   nlohmann::json s = ToJson(report, true);
   s["approximate"] = !exact;
   s["correct"] = report.feasible && path.check();
@@ -195,7 +183,7 @@ void RunOne(const BenchRunOptions& options, nlohmann::json* result) {
   const double time_limit = options.time > 0.0 ? options.time : config.benchmark.time_limit;
   (*result)["seed"] = seed;
   BenchPlanner bench = MakeBenchPlanner(config, options.index);
-  og::SimpleSetup& setup = *bench.problem.setup;
+  og::SimpleSetup& setup = bench.setup();
   const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
   si->getMotionValidator()->resetMotionCounter();
 

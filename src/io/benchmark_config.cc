@@ -236,7 +236,13 @@ BenchmarkConfig ReadBenchmarkConfig(const IniFile& ini, const std::vector<std::s
     if (!fs::is_regular_file(scenario_file))
       throw FileError(scenario_file, "no such scenario file (named at " + key->Where() + ": [benchmark] " + key->key +
                                          " = '" + key->value + "')");
-    config.scenario = LoadScenario(scenario_file, scenario_overrides);
+    if (IsRobotScenario(scenario_file)) {
+      config.robot = LoadRobotScenario(scenario_file, scenario_overrides);
+      config.scenario.source = config.robot->source;
+      config.scenario.problem.name = config.robot->name;
+    } else {
+      config.scenario = LoadScenario(scenario_file, scenario_overrides);
+    }
   } else {
     if (!scenario_overrides.empty())
       throw ConfigError(ini.name() + ": the scenario is inline; apply the overrides to the file instead ('" +

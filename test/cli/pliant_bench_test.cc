@@ -208,4 +208,33 @@ TEST_F(PliantBench, OneRunRepeatsAloneWithItsSeed) {
   EXPECT_NE(run.out.find("\"status\":6"), std::string::npos) << run.out;
 }
 
+// A robot scenario (a URDF arm, [pliant.robot]) runs under `pliant bench` like a rigid-body one:
+// every run is logged with the arm's path measured, and a planner config's problem.* context
+// reaches the arm's SpaceInformation.
+TEST_F(PliantBench, RobotScenarioRunsWithItsPlannerContext) {
+  std::ofstream(config_) << "[benchmark]\n"
+                         << "pliant.scenario = " << PLIANT_TEST_FIXTURE_DIR << "/scenarios/folding_arm.cfg\n"
+                         << "time_limit = 10\nmem_limit = 4096\nrun_count = 2\npliant.seed = 3\n"
+                         << "[planner]\nrrtconnect =\nproblem.longest_valid_segment_fraction = 0.002\n"
+                         << "rrtstar =\n";
+  const fs::path log = dir_ / "arm.log";
+  const Outcome bench = Bench("--time 1 --out " + log.string());
+  ASSERT_EQ(bench.exit_code, 0) << bench.out;
+  const fs::path db = dir_ / "arm.db";
+  const Outcome stats = Statistics(log.string(), db);
+  ASSERT_EQ(stats.exit_code, 0) << stats.out;
+  EXPECT_EQ(Query(db, "SELECT name FROM experiments"), (std::vector<std::string>{"folding_arm"}));
+  const std::vector<std::string> runs =
+      Query(db,
+            "SELECT plannerConfigs.name, solved, correct_solution, deformation_cost >= 0, solution_length > 0 "
+            "FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid ORDER BY runs.id");
+  EXPECT_EQ(runs, (std::vector<std::string>{"geometric_RRTConnect|1|1|1|1", "geometric_RRTConnect|1|1|1|1",
+                                            "geometric_RRTstar|1|1|1|1", "geometric_RRTstar|1|1|1|1"}));
+  const std::vector<std::string> settings =
+      Query(db,
+            "SELECT settings LIKE '%longest_valid_segment_fraction = 0.002%', "
+            "settings LIKE '%objective.variant = per_state%' FROM plannerConfigs ORDER BY id");
+  EXPECT_EQ(settings, (std::vector<std::string>{"1|1", "0|1"}));
+}
+
 }  // namespace

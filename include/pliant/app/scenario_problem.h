@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -37,6 +38,10 @@ struct ProblemOptions : ompl_bridge::ObjectiveOptions {
   /// ompl_bridge::PlanningQuery::check_start_and_goal: off builds a problem whose start or goal
   /// is invalid, for checking states only.
   bool check_start_and_goal = true;
+  /// More OMPL.app `[problem]` context (`sampler`, longest_valid_segment_fraction, … — e.g. a
+  /// benchmark planner config's `problem.*` keys), applied after the scenario's own, so a key
+  /// given in both takes this value.
+  std::vector<std::pair<std::string, std::string>> ompl_context;
 };
 
 /// Everything one rigid-body planning query needs; the SimpleSetup owns the OMPL side.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <pliant/io/ini_file.h>
+#include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 
 namespace pliant::io {
@@ -67,6 +68,9 @@ struct BenchmarkPlanner {
 struct BenchmarkConfig {
   std::string source;                      ///< The config file.
   Scenario scenario;                       ///< Inline `[problem]`/`[pliant.*]` or `pliant.scenario`.
+  /// Set when `pliant.scenario` names a robot scenario (a file with `[pliant.robot]`); `scenario`
+  /// then holds only its `source` and `problem.name`.
+  std::optional<RobotScenario> robot;
   BenchmarkSettings benchmark;             ///< `[benchmark]`.
   std::vector<BenchmarkPlanner> planners;  ///< Planner configs in file order (index = config index).
 };

@@ -42,6 +42,14 @@ struct PlanningQuery {
   /// OMPL.app's `sampler`: the valid-state sampler planners such as PRM draw from — uniform,
   /// gaussian, obstacle_based, max_clearance or bridge_test (OMPL's samplers); empty: OMPL's default.
   std::string valid_state_sampler;
+  /// One OMPL.app `[problem]` context key: `sampler` sets valid_state_sampler, any other key is
+  /// appended to space_params (checked by MakeSimpleSetup).
+  void AddContext(const std::string& key, const std::string& value) {
+    if (key == "sampler")
+      valid_state_sampler = value;
+    else
+      space_params.emplace_back(key, value);
+  }
   std::string start_name = "start";  ///< The start in error messages (e.g. "start.q").
   std::string goal_name = "goal";    ///< The goal in error messages.
   std::string bounds_name = "the state space bounds";  ///< The bounds in error messages.
