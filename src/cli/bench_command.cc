@@ -258,6 +258,8 @@ struct PlannedRun {
 // The config with the command line's --runs and --time applied.
 io::BenchmarkConfig LoadConfig(const BenchOptions& options) {
   PLIANT_THROW_UNLESS(options.runs >= 0, "--runs must be >= 1 (0: the config's run_count), got " << options.runs);
+  PLIANT_THROW_UNLESS(options.runs <= io::kMaxRunCount,
+                      "--runs must be <= " << io::kMaxRunCount << " (runs are planned up front), got " << options.runs);
   PLIANT_THROW_UNLESS(options.time >= 0.0 && std::isfinite(options.time),
                       "--time must be finite and > 0 (0: the config's time_limit), got " << options.time);
   io::BenchmarkConfig config = io::LoadBenchmarkConfig(options.config, options.defines, BenchPlannerNames());

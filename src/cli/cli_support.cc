@@ -49,23 +49,6 @@ std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>
   return result;
 }
 
-void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw FileError(temporary, "cannot open for writing");
-    write(out);
-    out.flush();
-    if (!out) throw FileError(temporary, "error while writing");
-  }
-  std::error_code ec;
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw FileError(path, "cannot move '" + temporary + "' here");
-  }
-}
-
 namespace {
 
 class StderrOutputHandler final : public ompl::msg::OutputHandler {

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <pliant/io/atomic_file.h>
+
 namespace pliant::cli {
 
 /// Where the bundled scenarios are: $PLIANT_DATA_DIR/scenarios, then <exe>/../share/pliant/
@@ -20,9 +22,8 @@ std::string FindBundledScenario(const std::string& file, const std::string& argv
 /// a missing '=' or empty key, or a key given twice.
 std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>& items, const std::string& option);
 
-/// Writes a file atomically: `write` fills a temporary file next to `path`, which is then
-/// renamed over it. @throws FileError naming the path on any I/O failure.
-void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+/// Every output file of the CLI is written whole or not at all, over regular files only.
+using io::WriteFileAtomically;
 
 /// Routes OMPL's log to stderr (so stdout stays clean for --json) at the given verbosity.
 void RouteOmplLogToStderr(bool verbose);

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <pliant/io/atomic_file.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "command_line.h"
@@ -78,7 +79,10 @@ Subcommand AddBench(CLI::App& app, BenchOptions& bench, const std::string& argv0
   AddNumberOption(cmd, "--runs", bench.runs, "Runs per planner config (replaces run_count)")->check(Positive());
   AddNumberOption(cmd, "--time", bench.time, "Seconds per run (replaces time_limit)")->check(Positive());
   cmd->add_option("--out", bench.out, "Log file (default: <output>/<config stem>.log)");
-  cmd->add_option("--shard", bench.shard, "Run only shard I of N (I/N): global run index mod N == I-1");
+  cmd->add_option("--shard", bench.shard, "Run only shard I of N (I/N): global run index mod N == I-1")
+      ->check(CLI::Validator(  // an empty value is a mistake, not "unsharded"; the form is checked by RunBench
+          [](std::string& text) { return text.empty() ? std::string("expects I/N with 1 <= I <= N, got ''") : ""; },
+          "I/N"));
   cmd->add_option("--define,-D", bench.defines, "Override SECTION:KEY=VALUE (repeatable)");
   cmd->add_option("--planner", bench.planners, "Only this planner config (key, alias or log name; repeatable)");
   cmd->add_flag("--verbose,-v", bench.verbose, "Show OMPL's log and the runs' stderr");
@@ -168,6 +172,7 @@ int RunParsed(const std::vector<Subcommand>& commands) {
 
 int main(int argc, char** argv) {
   using namespace pliant::cli;
+  pliant::io::RemoveTemporariesOnSignal();  // Ctrl-C during voxelize leaves no .tmp-… behind
   CLI::App app{"pliant — motion planning with the cost of deformation (Phillips-Grafflin 2017)"};
   app.require_subcommand(1);
   AllOptions o;

@@ -1,5 +1,6 @@
 add_library(pliant_io
   benchmark_config.cc
+  atomic_file.cc
   benchmark_log.cc
   calibration_samples.cc
   ini_file.cc

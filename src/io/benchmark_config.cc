@@ -63,6 +63,8 @@ BenchmarkSettings ReadBenchmarkSection(const IniSection& s, const std::string& c
   b.run_count = runs.AsInt();
   if (b.run_count < 1)
     runs.Fail("run_count must be >= 1 (OMPL's 0, 'as many runs as fit in time_limit', is not supported)");
+  if (b.run_count > kMaxRunCount)
+    runs.Fail("run_count must be <= " + std::to_string(kMaxRunCount) + " (runs are planned up front)");
   b.output = fs::path(config_file).parent_path().lexically_normal().string();
   if (const IniEntry* e = s.Find("output")) b.output = Resolve(config_file, e->AsString());
   if (const IniEntry* e = s.Find("save_paths")) {

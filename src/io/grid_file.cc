@@ -2,11 +2,8 @@
 // Grid files: fixed little-endian header + checksummed DeformationVoxel payload.
 #include <pliant/io/grid_file.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +14,8 @@
 #include <stdexcept>
 #include <system_error>
 #include <vector>
+
+#include <pliant/io/atomic_file.h>
 
 namespace pliant::io {
 namespace {
@@ -92,11 +91,6 @@ using File = std::unique_ptr<std::FILE, FileCloser>;
 
 std::string Errno() { return std::strerror(errno); }
 
-std::string TempPathFor(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp-" + std::to_string(static_cast<long>(::getpid())) + "-" + std::to_string(counter++);
-}
-
 void WriteAll(std::FILE* f, const std::uint8_t* data, std::size_t n, const std::string& path) {
   if (std::fwrite(data, 1, n, f) != n) throw FileError(path, "write failed: " + Errno());
 }
@@ -109,48 +103,36 @@ void ReadExactly(std::FILE* f, std::uint8_t* data, std::size_t n, const std::str
 
 void WriteGridFile(const std::string& path, const grid::VoxelGrid<deform::DeformationVoxel>& grid) {
   const grid::GridGeometry& g = grid.geometry();
-  const std::string temp = TempPathFor(path);
-  try {
-    File f(std::fopen(temp.c_str(), "wb"));
-    if (!f) throw FileError(path, "cannot create the temporary file '" + temp + "': " + Errno());
-    std::array<std::uint8_t, kGridFileHeaderBytes> header{};
-    WriteAll(f.get(), header.data(), header.size(), path);  // placeholder until the checksum is known
-    Fnv1a64 hash;
-    std::vector<std::uint8_t> chunk(kChunkCells * kGridFileCellBytes);
-    for (std::int64_t begin = 0; begin < g.num_cells(); begin += static_cast<std::int64_t>(kChunkCells)) {
-      const std::int64_t end = std::min<std::int64_t>(g.num_cells(), begin + static_cast<std::int64_t>(kChunkCells));
-      for (std::int64_t i = begin; i < end; ++i)
-        EncodeCell(grid[i], chunk.data() + static_cast<std::size_t>(i - begin) * kGridFileCellBytes);
-      const std::size_t n = static_cast<std::size_t>(end - begin) * kGridFileCellBytes;
-      hash.Add(chunk.data(), n);
-      WriteAll(f.get(), chunk.data(), n, path);
-    }
-    std::memcpy(header.data(), kMagic.data(), kMagic.size());
-    PutU32(&header[kOffVersion], kGridFileVersion);
-    PutU32(&header[kOffHeaderBytes], static_cast<std::uint32_t>(kGridFileHeaderBytes));
-    PutU32(&header[kOffValueType], kValueTypeDeformationVoxel);
-    PutU32(&header[kOffValueBytes], static_cast<std::uint32_t>(kGridFileCellBytes));
-    for (int d = 0; d < 3; ++d) PutU32(&header[kOffDims + 4 * static_cast<std::size_t>(d)], static_cast<std::uint32_t>(g.dims()[d]));
-    PutF64(&header[kOffResolution], g.resolution());
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 4; ++c)
-        PutF64(&header[kOffPose + 8 * static_cast<std::size_t>(4 * r + c)], g.X_WG().matrix()(r, c));
-    PutU64(&header[kOffCount], static_cast<std::uint64_t>(g.num_cells()));
-    PutU64(&header[kOffPayloadBytes], static_cast<std::uint64_t>(g.num_cells()) * kGridFileCellBytes);
-    PutU64(&header[kOffChecksum], hash.h);
-    if (std::fseek(f.get(), 0, SEEK_SET) != 0) throw FileError(path, "seek failed: " + Errno());
-    WriteAll(f.get(), header.data(), header.size(), path);
-    if (std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0)
-      throw FileError(path, "flushing the temporary file failed: " + Errno());
-    if (std::fclose(f.release()) != 0) throw FileError(path, "closing the temporary file failed: " + Errno());
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) throw FileError(path, "renaming the temporary file '" + temp + "' failed: " + ec.message());
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw;
+  AtomicFile out(path);  // removed again if anything below throws
+  std::FILE* f = out.file();
+  std::array<std::uint8_t, kGridFileHeaderBytes> header{};
+  WriteAll(f, header.data(), header.size(), path);  // placeholder until the checksum is known
+  Fnv1a64 hash;
+  std::vector<std::uint8_t> chunk(kChunkCells * kGridFileCellBytes);
+  for (std::int64_t begin = 0; begin < g.num_cells(); begin += static_cast<std::int64_t>(kChunkCells)) {
+    const std::int64_t end = std::min<std::int64_t>(g.num_cells(), begin + static_cast<std::int64_t>(kChunkCells));
+    for (std::int64_t i = begin; i < end; ++i)
+      EncodeCell(grid[i], chunk.data() + static_cast<std::size_t>(i - begin) * kGridFileCellBytes);
+    const std::size_t n = static_cast<std::size_t>(end - begin) * kGridFileCellBytes;
+    hash.Add(chunk.data(), n);
+    WriteAll(f, chunk.data(), n, path);
   }
+  std::memcpy(header.data(), kMagic.data(), kMagic.size());
+  PutU32(&header[kOffVersion], kGridFileVersion);
+  PutU32(&header[kOffHeaderBytes], static_cast<std::uint32_t>(kGridFileHeaderBytes));
+  PutU32(&header[kOffValueType], kValueTypeDeformationVoxel);
+  PutU32(&header[kOffValueBytes], static_cast<std::uint32_t>(kGridFileCellBytes));
+  for (int d = 0; d < 3; ++d) PutU32(&header[kOffDims + 4 * static_cast<std::size_t>(d)], static_cast<std::uint32_t>(g.dims()[d]));
+  PutF64(&header[kOffResolution], g.resolution());
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      PutF64(&header[kOffPose + 8 * static_cast<std::size_t>(4 * r + c)], g.X_WG().matrix()(r, c));
+  PutU64(&header[kOffCount], static_cast<std::uint64_t>(g.num_cells()));
+  PutU64(&header[kOffPayloadBytes], static_cast<std::uint64_t>(g.num_cells()) * kGridFileCellBytes);
+  PutU64(&header[kOffChecksum], hash.h);
+  if (std::fseek(f, 0, SEEK_SET) != 0) throw FileError(path, "seek failed: " + Errno());
+  WriteAll(f, header.data(), header.size(), path);
+  out.Commit();
 }
 
 grid::VoxelGrid<deform::DeformationVoxel> ReadGridFile(const std::string& path, std::size_t max_bytes) {

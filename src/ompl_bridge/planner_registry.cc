@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -48,6 +49,7 @@
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
 #include <pliant/core/error.h>
+#include <pliant/core/number_parser.h>
 #include <pliant/ompl_bridge/deformation_astar_planner.h>
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
 
@@ -56,6 +58,14 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
+
+// The lower end of an OMPL range suggestion "lo:hi" or "lo:step:hi"; nullopt for other forms
+// (e.g. the boolean "0,1") or a suggestion that does not start with a number.
+std::optional<double> SuggestedMinimum(const std::string& suggestion) {
+  const std::size_t colon = suggestion.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  return core::ParseDouble(suggestion.substr(0, colon));
+}
 
 // OMPL 1.5.2's AnytimePathShortening with a checked `planners` parameter: its setPlanners skips
 // an unknown planner name with only a log message and then dereferences an empty list when that
@@ -222,6 +232,16 @@ ob::PlannerPtr PlannerRegistry::Allocate(const std::string& name, const ob::Spac
       std::sort(known.begin(), known.end());
       PLIANT_THROW_UNLESS(false, "PlannerRegistry: planner '" << key << "' has no parameter '" << param
                                                               << "' (its parameters: " << Join(known) << ")");
+    }
+    // OMPL declares most numeric parameters with a range suggestion "lo:step:hi" but its
+    // setters do not enforce it: a negative range or goal bias was silently taken as "auto".
+    // The lower end is a real bound for every planner we register (the upper one is not:
+    // OMPL.app scenes need ranges past 10000).
+    if (const std::optional<double> lo = SuggestedMinimum(set.getParam(param)->getRangeSuggestion())) {
+      const std::optional<double> v = core::ParseDouble(value);
+      PLIANT_THROW_UNLESS(!v || *v >= *lo, "PlannerRegistry: planner '" << key << "' parameter '" << param
+                                                                        << "': invalid value '" << value
+                                                                        << "' (must be >= " << *lo << ")");
     }
     bool accepted = false;
     std::string reason = "OMPL rejected the value";

@@ -173,6 +173,9 @@ TEST_F(PliantBench, BadConfigExitsOneNamingFileLineAndValue) {
   const Outcome shard = Bench("--shard 3/2");
   EXPECT_EQ(shard.exit_code, 1) << shard.out;
   EXPECT_NE(shard.out.find("--shard expects I/N with 1 <= I <= N, got '3/2'"), std::string::npos) << shard.out;
+  const Outcome empty = Bench("--shard ''");  // not "unsharded"
+  EXPECT_EQ(empty.exit_code, 1) << empty.out;
+  EXPECT_NE(empty.out.find("--shard: expects I/N with 1 <= I <= N, got ''"), std::string::npos) << empty.out;
 }
 
 TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {

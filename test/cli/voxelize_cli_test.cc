@@ -114,4 +114,13 @@ TEST_F(VoxelizeCli, ErrorsAreClearAndWriteNothing) {
   }
 }
 
+// `--out` onto a device is refused (it used to replace the device node with a regular file).
+TEST_F(VoxelizeCli, OutputOntoADeviceIsRefused) {
+  const CliRun run = RunPliant("voxelize " + Mesh("box_1x2x3.stl") + " -r 0.25 --out /dev/full", true);
+  EXPECT_EQ(run.exit_code, 1) << run.out;
+  EXPECT_NE(run.out.find("/dev/full: is a character device; pliant writes only regular files"), std::string::npos)
+      << run.out;
+  EXPECT_TRUE(std::filesystem::is_character_file("/dev/full"));
+}
+
 }  // namespace

@@ -208,9 +208,10 @@ TEST(BenchmarkConfigErrors, BadValues) {
       {"time_limit = 2.5", "bench.cfg:25: [benchmark] time_limit = '0': time_limit must be > 0"},
       {"mem_limit = 1024", "bench.cfg:26: [benchmark] mem_limit = 'abc': expected a number"},
       {"run_count = 7", "bench.cfg:27: [benchmark] run_count = '0': run_count must be >= 1"},
+      {"run_count = 7", "bench.cfg:27: [benchmark] run_count = '1000000000': run_count must be <= 1000000"},
   };
-  const std::string replacement[] = {"time_limit = 0", "mem_limit = abc", "run_count = 0"};
-  for (std::size_t i = 0; i < 3; ++i) {
+  const std::string replacement[] = {"time_limit = 0", "mem_limit = abc", "run_count = 0", "run_count = 1000000000"};
+  for (std::size_t i = 0; i < std::size(cases); ++i) {
     std::string text = Config();
     text.replace(text.find(cases[i].first), cases[i].first.size(), replacement[i]);
     const std::string m = ErrorOf([&] { Parse(text); });

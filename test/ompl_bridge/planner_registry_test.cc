@@ -89,6 +89,22 @@ TEST_F(PlannerRegistryTest, BadValueNamesPlannerKeyAndValue) {
   EXPECT_NE(m.find("'range'"), std::string::npos) << m;
 }
 
+TEST_F(PlannerRegistryTest, ValuesBelowOmplsSuggestedRangeAreRejected) {
+  // OMPL's setters take a negative range or goal bias silently (as "auto" or as is).
+  const std::pair<const char*, const char*> bad[] = {{"rrtstar", "range"}, {"rrt", "goal_bias"}, {"trrt", "range"}};
+  for (const auto& [planner, param] : bad) {
+    const std::string m = MessageOf([&] { registry_.Allocate(planner, p_->si, {{param, "-1"}}); });
+    EXPECT_NE(m.find("'" + std::string(planner) + "' parameter '" + param + "': invalid value '-1' (must be >= 0)"),
+              std::string::npos)
+        << m;
+  }
+  // The lower end itself (0 = OMPL's automatic range) and values past the suggested upper end
+  // (OMPL.app scenes need ranges over 10000) are taken.
+  const ompl::base::PlannerPtr planner = registry_.Allocate("rrtstar", p_->si, {{"range", "0"}});
+  EXPECT_EQ(planner->params().getParam("range")->getValue(), "0");
+  EXPECT_NO_THROW(registry_.Allocate("rrtstar", p_->si, {{"range", "20000"}}));
+}
+
 TEST_F(PlannerRegistryTest, InfinityAsOmplPrintsItIsAccepted) {
   // T-RRT reports cost_threshold as "inf", which OMPL's own parser rejects; the registry reads it
   // (and -inf) as ±1e308 so reported values can be given back.

@@ -25,11 +25,15 @@ enum class SavePaths {
   kShortest,  ///< `shortest` or `best` (OMPL.app synonyms): the shortest exact solution per planner config.
 };
 
+/// Largest `run_count` (and `pliant bench --runs`): every run is planned before the first starts,
+/// so a mistyped 1000000000 would otherwise exhaust memory rather than fail.
+inline constexpr int kMaxRunCount = 1000000;
+
 /// The `[benchmark]` section: OMPL.app's keys and pliant's `pliant.*` keys.
 struct BenchmarkSettings {
   double time_limit = 0.0;                  ///< `time_limit`, seconds per run (required, > 0).
   double mem_limit = 0.0;                   ///< `mem_limit`, MB per run (required, > 0).
-  int run_count = 0;                        ///< `run_count`, runs per planner config (required, >= 1).
+  int run_count = 0;                        ///< `run_count`, runs per planner config (required, 1..kMaxRunCount).
   std::string output;                       ///< `output`: log directory, resolved against the config's folder.
   SavePaths save_paths = SavePaths::kNone;  ///< `save_paths`.
   std::string scenario_file;                ///< `pliant.scenario`, resolved; empty if the scenario is inline.
