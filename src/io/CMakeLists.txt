@@ -27,7 +27,7 @@ endif()
 # Meshes and grid files (assimp stays PRIVATE: no assimp type in a public header). Debian's
 # assimp 5.2 CMake config defines assimp::assimp (it needs draco's config, also installed);
 # without it, fall back to pkg-config.
-target_sources(pliant_io PRIVATE mesh_loader.cc grid_file.cc)
+target_sources(pliant_io PRIVATE mesh_loader.cc ply_header.cc grid_file.cc)
 target_sources(pliant_io PRIVATE scenario_meshes.cc)  # OMPL.app robot/world meshes in scenarios
 find_package(assimp QUIET CONFIG)
 if(TARGET assimp::assimp)

@@ -20,6 +20,7 @@
 
 #include <pliant/core/error.h>
 
+#include "ply_header.h"
 #include "xml_depth.h"
 
 namespace pliant::io {
@@ -227,6 +228,19 @@ std::vector<std::string> SupportedMeshExtensions() {
 
 namespace {
 
+// True iff some triangle of some part has a nonzero area.
+bool HasArea(const std::vector<MeshPart>& parts) {
+  for (const MeshPart& part : parts)
+    for (const Eigen::Vector3i& t : part.mesh.triangles) {
+      const Eigen::Vector3d& a = part.mesh.vertices[static_cast<std::size_t>(t[0])];
+      if ((part.mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+              .cross(part.mesh.vertices[static_cast<std::size_t>(t[2])] - a)
+              .squaredNorm() > 0.0)
+        return true;
+    }
+  return false;
+}
+
 // LoadMeshParts with extra assimp post-processing steps; *vertex_mean (if given) receives the
 // mean of every vertex of every mesh instance in the output frame.
 std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& options, unsigned extra_steps,
@@ -236,6 +250,8 @@ std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& 
   const MeshFormat& format = FormatOf(path);
   CheckFile(path, options);
   if (std::strcmp(format.extension, ".stl") == 0) CheckStlComplete(path);
+  if (std::strcmp(format.extension, ".ply") == 0)  // before assimp, which allocates what the header declares
+    internal::CheckPlyFitsFile(path, options.max_vertices, options.max_triangles);
   if (std::strcmp(format.extension, ".dae") == 0) {  // before assimp, whose recursion a deep file overflows
     std::ifstream in(path, std::ios::binary);
     internal::CheckXmlDepth(in, path);
@@ -274,6 +290,8 @@ std::vector<MeshPart> LoadParts(const std::string& path, const MeshLoadOptions& 
   std::vector<MeshPart> parts;
   reader.Collect(*scene->mRootNode, X_FA, &parts);
   if (parts.empty()) throw FileError(path, "the mesh file contains no triangles");
+  if (!HasArea(parts))  // nothing to voxelize or collide with: a broken export, not an empty scene
+    throw FileError(path, "every triangle of the mesh has zero area (collinear or repeated vertices)");
   if (vertex_mean != nullptr) *vertex_mean = reader.VertexMean();
   return parts;
 }

@@ -14,6 +14,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 
@@ -155,6 +156,25 @@ std::vector<std::string> DocumentOrder(const std::string& xml, const char* tag) 
   return names;
 }
 
+// Number of <collision> children of each <link> of <robot>: urdfdom drops a collision element
+// whose <origin> or <geometry> does not parse (logging only), so the parsed model alone cannot
+// tell a link without collision geometry from one whose geometry was thrown away.
+std::unordered_map<std::string, std::size_t> CollisionCounts(const std::string& xml) {
+  std::unordered_map<std::string, std::size_t> counts;
+  TiXmlDocument doc;
+  doc.Parse(xml.c_str());
+  const TiXmlElement* robot = doc.FirstChildElement("robot");
+  for (const TiXmlElement* link = robot ? robot->FirstChildElement("link") : nullptr; link;
+       link = link->NextSiblingElement("link")) {
+    const char* name = link->Attribute("name");
+    if (name == nullptr) continue;
+    std::size_t n = 0;
+    for (const TiXmlElement* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) ++n;
+    counts[name] = n;
+  }
+  return counts;
+}
+
 // Map values in the order of `order`, then any the order does not mention.
 template <typename Map>
 std::vector<typename Map::mapped_type> InOrder(const Map& map, const std::vector<std::string>& order) {
@@ -184,6 +204,7 @@ model::CollisionGeometry ToGeometry(const urdf::Collision& collision, const std:
   model::CollisionGeometry g;
   g.name = collision.name;
   g.X_LG = ToIsometry(collision.origin);
+  if (!g.X_LG.matrix().allFinite()) Fail(who + ": collision <origin> is not finite");
   const urdf::Geometry* geometry = collision.geometry.get();
   if (geometry == nullptr) Fail(who + ": collision element has no geometry");
   switch (geometry->type) {
@@ -306,6 +327,7 @@ model::KinematicTree LoadRobot(const std::string& path, const RobotLoaderOptions
   const fs::path base_dir = fs::absolute(fs::path(path)).parent_path();
   try {
     model::KinematicTreeBuilder builder(urdf_model->getName());
+    const std::unordered_map<std::string, std::size_t> written = CollisionCounts(xml);
     for (const urdf::LinkSharedPtr& link : InOrder(urdf_model->links_, DocumentOrder(xml, "link"))) {
       std::vector<model::CollisionGeometry> collisions;
       const std::string who = "link '" + link->name + "'";
@@ -313,6 +335,11 @@ model::KinematicTree LoadRobot(const std::string& path, const RobotLoaderOptions
         if (c) collisions.push_back(ToGeometry(*c, who, base_dir, options));
       if (collisions.empty() && link->collision)
         collisions.push_back(ToGeometry(*link->collision, who, base_dir, options));
+      const auto n = written.find(link->name);
+      if (n != written.end() && collisions.size() < n->second)
+        Fail(who + ": " + std::to_string(n->second - collisions.size()) + " of its " + std::to_string(n->second) +
+             " <collision> elements could not be read (urdfdom drops one whose <origin> or <geometry> does not "
+             "parse, e.g. a value that is not a finite number)");
       builder.AddLink(link->name, std::move(collisions));
     }
     for (const urdf::JointSharedPtr& joint : InOrder(urdf_model->joints_, DocumentOrder(xml, "joint")))

@@ -157,6 +157,28 @@ TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
   EXPECT_GT(j["memory_bytes"]["total"].get<std::int64_t>(), 0);
 }
 
+// A robot scenario ([pliant.robot]) is described as an arm in joint space; an invalid start is
+// reported with what makes it invalid, not thrown.
+TEST(PliantCli, InfoDescribesRobotScenarios) {
+  const std::string arm = std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg";
+  const CliRun run = RunPliant("info " + arm + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["state_space"], "joints");
+  EXPECT_EQ(j["robot"]["name"], "folding_arm");
+  EXPECT_EQ(j["robot"]["positions"], 4);
+  EXPECT_GT(j["robot"]["points"].get<int>(), 0);
+  EXPECT_EQ(j["grid"]["cells"], 100 * 100 * 10);
+  EXPECT_TRUE(j["start"]["valid"].get<bool>());
+  EXPECT_TRUE(j["goal"]["valid"].get<bool>());
+  const CliRun folded = RunPliant("info " + arm + " -D 'problem:start.q=0 2.8 2.8 0' --json");
+  ASSERT_EQ(folded.exit_code, 0) << folded.out;
+  const nlohmann::json f = nlohmann::json::parse(folded.out);
+  EXPECT_FALSE(f["start"]["valid"].get<bool>());
+  EXPECT_TRUE(f["start"]["feasible"].get<bool>());  // Eq. 3.1 is fine; the exact self-collision check is not
+  EXPECT_NE(f["start"]["why"].get<std::string>().find("l1 touches l3"), std::string::npos) << folded.out;
+}
+
 // An unmodified OMPL.app problem (mesh world, [benchmark] section, no [pliant.grid]) reads as
 // `plan` reads it: the grid comes from the meshes, no padding, every material rigid.
 TEST(PliantCli, InfoReadsUnmodifiedOmplAppProblems) {

@@ -67,12 +67,23 @@ TEST(CalibrationSamplesTest, BadInputsNameFileLineColumnAndValue) {
       {h + "a,1,-3,1,2\n", "s.csv:2:5: column 'state' value '-3': expected an integer >= 0"},
       {h + "a,1,2.5,1,2\n", "s.csv:2:5: column 'state' value '2.5': expected an integer >= 0"},
       {h + "\"a\",1,0,1,2\n", "s.csv:2:1: quoted fields are not supported"},
+      {h + "a,1,0,0x10,2\n", "s.csv:2:7: column 'computed' value '0x10': not a number"},
+      {h + "a,1,0x1,1,2\n", "s.csv:2:5: column 'state' value '0x1': expected an integer >= 0"},
   };
   for (const auto& c : cases) {
     EXPECT_EQ(test::ConfigErrorOf([&] { ParseCalibrationSamples(c.text, "s.csv"); }).rfind(c.message, 0), 0u)
         << "input:\n" << c.text << "\nexpected: " << c.message << "\ngot: "
         << test::ConfigErrorOf([&] { ParseCalibrationSamples(c.text, "s.csv"); });
   }
+}
+
+TEST(CalibrationSamplesTest, AUtf8ByteOrderMarkIsSkipped) {
+  // Spreadsheets write one; it used to make the first column an "unknown column" with the mark
+  // invisible in the message.
+  const auto samples =
+      ParseCalibrationSamples("\xEF\xBB\xBFpath,run,state,computed,measured\na,1,0,1,2\n", "s.csv");
+  ASSERT_EQ(samples.size(), 1u);
+  EXPECT_EQ(samples[0].measured, 2.0);
 }
 
 TEST(CalibrationSamplesTest, ReadsFilesAndReportsMissingOnes) {

@@ -153,6 +153,16 @@ TEST(LoadTriangleMesh, BadFilesGiveClearErrors) {
       {Broken("corrupt.dae"), "corrupt.dae: cannot import the mesh"},
       {Broken("no_triangles.obj"), "no_triangles.obj: the mesh file contains no triangles"},
       {Broken("bad_index.obj"), "bad_index.obj: cannot import the mesh: OBJ: vertex index out of range"},
+      {Broken("truncated_ascii.ply"),
+       "truncated_ascii.ply: truncated PLY: the PLY header declares 8 vertices and 12 faces (20 elements in all), "
+       "but the file has only 15 data lines"},
+      {Broken("truncated_binary.ply"),
+       "truncated_binary.ply: truncated PLY: the PLY header declares 8 vertices and 12 faces, which take at least 252 "
+       "bytes of data; the file has 187"},
+      {Broken("huge_vertex_count.ply"),
+       "huge_vertex_count.ply: the PLY header declares 2000000000 vertices and 1 faces, more vertices than the limit "
+       "of 60000000 (MeshLoadOptions::max_vertices)"},
+      {Broken("zero_area.stl"), "zero_area.stl: every triangle of the mesh has zero area"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

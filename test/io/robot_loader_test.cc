@@ -147,6 +147,8 @@ const std::vector<BrokenCase>& BrokenCorpus() {
       {"unknown_package.urdf", {"link 'base'", "package 'no_such_package' not found"}},
       {"negative_cylinder_length.urdf", {"link 'base': cylinder collision: length must be finite and > 0, got -0.5"}},
       {"nan_origin.urdf", {"Unable to parse component [nan]", "joint [j1]"}},
+      {"nan_collision_origin.urdf", {"link 'arm': 1 of its 1 <collision> elements could not be read"}},
+      {"abc_collision_origin.urdf", {"link 'arm': 1 of its 1 <collision> elements could not be read"}},
       {"inf_limit.urdf", {"upper value (1e999) is not a valid float", "joint [j1]"}},
       {"reversed_limits.urdf", {"joint 'j1': lower limit 0.5 is greater than upper limit -0.5"}},
       {"zero_axis.urdf", {"joint 'j1': axis must be a unit vector, got (0 0 0)"}},
