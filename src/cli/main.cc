@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The `pliant` command-line tool: plan deformation-aware motions with stock OMPL planners.
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 #include <functional>
@@ -8,7 +9,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
+#include <pliant/core/error.h>
 #include <pliant/io/atomic_file.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
@@ -156,13 +159,60 @@ Subcommand AddValidate(CLI::App& app, ValidateOptions& validate, const std::stri
 }
 
 // Runs the parsed subcommand; an error is printed on stderr with exit code 1.
+// The error object a --json run prints on stdout (docs/file_formats.md, "Errors"), so that a
+// script reading stdout never gets an empty document: the message and, where known, the file,
+// line, section, key and value.
+nlohmann::json ErrorJson(const std::string& kind, const std::string& message) {
+  return {{"error", {{"kind", kind}, {"message", message}}}};
+}
+
+nlohmann::json ErrorJson(const std::exception& e) {
+  if (const auto* c = dynamic_cast<const ConfigError*>(&e)) {
+    nlohmann::json j = ErrorJson("config", e.what());
+    nlohmann::json& error = j["error"];
+    if (!c->file().empty()) error["file"] = c->file();
+    if (c->line() > 0) error["line"] = c->line();
+    if (!c->section().empty()) error["section"] = c->section();
+    if (!c->key().empty()) error["key"] = c->key();
+    if (!c->value().empty()) error["value"] = c->value();
+    return j;
+  }
+  if (const auto* f = dynamic_cast<const FileError*>(&e)) {
+    nlohmann::json j = ErrorJson("file", e.what());
+    j["error"]["file"] = f->path();
+    return j;
+  }
+  if (dynamic_cast<const ArgumentError*>(&e) != nullptr) return ErrorJson("argument", e.what());
+  return ErrorJson("internal", e.what());
+}
+
+// Prints an error (stderr always; with --json also the error object on stdout) and returns 1.
+int ReportError(const nlohmann::json& error, bool json) {
+  std::cerr << "pliant: error: " << error["error"]["message"].get<std::string>() << std::endl;
+  if (json) std::cout << error.dump() << std::endl;
+  return 1;
+}
+
+// True if the subcommand has a --json flag and it was given.
+bool WantsJson(const CLI::App& command) {
+  const CLI::Option* json = command.get_option_no_throw("--json");
+  return json != nullptr && json->count() > 0;
+}
+
 int RunParsed(const std::vector<Subcommand>& commands) {
-  try {
-    for (const Subcommand& c : commands)
-      if (*c.app) return c.run();
-  } catch (const std::exception& e) {
-    std::cerr << "pliant: error: " << e.what() << std::endl;
-    return 1;
+  for (const Subcommand& c : commands) {
+    if (!*c.app) continue;
+    try {
+      return c.run();
+    } catch (const std::bad_alloc&) {
+      // Inputs are bounded before anything is allocated (docs/limits.md); reaching this means a
+      // limit is missing or the machine is short of memory for a legal input.
+      return ReportError(ErrorJson("memory", "out of memory while running '" + c.app->get_name() +
+                                                 "' (the inputs' limits are in docs/limits.md)"),
+                         WantsJson(*c.app));
+    } catch (const std::exception& e) {
+      return ReportError(ErrorJson(e), WantsJson(*c.app));
+    }
   }
   return 0;
 }
@@ -183,6 +233,8 @@ int main(int argc, char** argv) {
       AddBenchRun(app, o.bench_run, o.bench_run_seed), AddVoxelize(app, o.voxelize),
       AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate),
       AddValidate(app, o.validate, argv0)};
+  // Before parsing, so that a usage error still gets its error object.
+  const bool json = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--json"; });
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"
     std::string known;
     bool found = false;
@@ -191,8 +243,8 @@ int main(int argc, char** argv) {
       if (!c.app->get_group().empty()) known += (known.empty() ? "" : ", ") + c.app->get_name();
     }
     if (!found) {
-      std::cerr << "pliant: error: unknown command '" << argv[1] << "' (commands: " << known << ")" << std::endl;
-      return 1;
+      return ReportError(
+          ErrorJson("usage", "unknown command '" + std::string(argv[1]) + "' (commands: " + known + ")"), json);
     }
   }
   try {
@@ -202,6 +254,7 @@ int main(int argc, char** argv) {
     // Every usage error exits 1 with the tool's prefix, like every other error (CLI11's own
     // codes are 100 and up).
     std::cerr << "pliant: error: " << e.what() << "\nRun with --help for more information." << std::endl;
+    if (json) std::cout << ErrorJson("usage", e.what()).dump() << std::endl;
     return 1;
   }
   return RunParsed(commands);

@@ -219,6 +219,38 @@ TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
 
 // Usage errors exit 1 with the tool's prefix and a short message, as every other error (CLI11's
 // own codes are 100 and up, and its range checks print the whole double range); --help exits 0.
+// With --json every error is also one JSON object on stdout (docs/file_formats.md, "Errors"):
+// a script reading stdout never gets an empty document.
+TEST(PliantCli, JsonErrorsAreOneObjectOnStdout) {
+  const std::string triple = Scenario("triple_wall.cfg");
+  const struct {
+    std::string args;
+    std::string kind;
+    std::string field;  // an extra member of "error" that must be present, or ""
+  } cases[] = {
+      {"plan /no/such.cfg --json", "file", "file"},
+      {"info " + triple + " -D pliant.grid:resolution=-1 --json", "config", "key"},
+      {"voxelize /no/such.stl -r 0.1 --out /tmp/pliant_json_error.pgrid --json", "file", "file"},
+      {"pareto " + triple + " --p 0:0:1 --json", "argument", ""},
+      {"calibrate /no/such.csv --json", "file", "file"},
+      {"validate " + triple + " /no/such.path --json", "file", "file"},
+      {"plan --time abc --json", "usage", ""},
+      {"frobnicate --json", "usage", ""},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    const CliRun run = RunPliant(c.args);
+    EXPECT_EQ(run.exit_code, 1) << run.out;
+    const nlohmann::json j = nlohmann::json::parse(run.out);  // exactly one object: parse() rejects trailing text
+    ASSERT_TRUE(j.contains("error")) << run.out;
+    EXPECT_EQ(j["error"]["kind"], c.kind) << run.out;
+    EXPECT_FALSE(j["error"]["message"].get<std::string>().empty());
+    if (!c.field.empty()) EXPECT_TRUE(j["error"].contains(c.field)) << run.out;
+  }
+  // Without --json, stdout stays empty.
+  EXPECT_EQ(RunPliant("plan /no/such.cfg").out, "");
+}
+
 TEST(PliantCli, UsageErrorsExitOneWithAShortMessage) {
   const struct {
     std::string args, expected;
