@@ -3,6 +3,7 @@
 /// Umbrella header of the `io` layer (link pliant::io).
 #pragma once
 
+#include <pliant/io/atomic_file.h>
 #include <pliant/io/benchmark_config.h>
 #include <pliant/io/benchmark_log.h>
 #include <pliant/io/calibration_samples.h>

@@ -146,9 +146,16 @@ PartGroups GroupParts(const std::vector<io::MeshPart>& parts, const std::vector<
 /// with its rule's material.
 grid::VoxelGrid<deform::DeformationVoxel> Rasterize(const PartGroups& groups, const std::vector<MaterialRule>& rules,
                                                     const VoxelizeOptions& options) {
-  const int pad_cells = static_cast<int>(std::ceil(options.padding / options.resolution - 1e-9));
+  // In double first: --padding 1e30 used to overflow int and reach the grid as a negative margin.
+  constexpr double kMaxMarginCells = 1 << 20;  // far past any grid GridGeometry accepts
+  const double margin = options.margin + std::ceil(options.padding / options.resolution - 1e-9);
+  if (margin > kMaxMarginCells)
+    throw ArgumentError("--padding " + FormatNumber(options.padding) + " and --margin " +
+                        std::to_string(options.margin) + " put " + FormatNumber(margin) + " cells of " +
+                        FormatNumber(options.resolution) + " m around the mesh, more than a grid can hold (at most " +
+                        std::to_string(static_cast<long>(kMaxMarginCells)) + " per side)");
   const grid::GridGeometry geometry =
-      model::BoundingGridGeometry(groups.bounds, options.resolution, options.margin + pad_cells);
+      model::BoundingGridGeometry(groups.bounds, options.resolution, static_cast<int>(margin));
   grid::VoxelGrid<deform::DeformationVoxel> grid(geometry, deform::DeformationVoxel::Empty());
   model::MeshRasterizeParams raster;
   raster.fill_interior = !options.shell_only;

@@ -4,6 +4,7 @@ add_library(pliant_io
   benchmark_log.cc
   calibration_samples.cc
   ini_file.cc
+  input_file.cc
   scenario.cc
   scenario_problem.cc
   xml_depth.cc)

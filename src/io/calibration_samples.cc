@@ -13,6 +13,8 @@
 #include <pliant/core/error.h>
 #include <pliant/core/number_parser.h>
 
+#include "input_file.h"
+
 namespace pliant::io {
 namespace {
 
@@ -121,11 +123,10 @@ std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string
 }
 
 std::vector<deform::CalibrationSample> ReadCalibrationSamples(const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw FileError(path, "cannot open the calibration samples file: no such file");
-  if (std::filesystem::is_directory(status))
-    throw FileError(path, "cannot read the calibration samples file: it is a directory");
+  if (const std::optional<std::string> why = internal::NotARegularFile(path)) {
+    if (*why == "a directory") throw FileError(path, "cannot read the calibration samples file: it is a directory");
+    throw FileError(path, "cannot open the calibration samples file: " + *why);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "cannot open the calibration samples file for reading");
   std::ostringstream text;

@@ -17,6 +17,8 @@
 
 #include <pliant/io/atomic_file.h>
 
+#include "input_file.h"
+
 namespace pliant::io {
 namespace {
 
@@ -136,8 +138,9 @@ void WriteGridFile(const std::string& path, const grid::VoxelGrid<deform::Deform
 }
 
 grid::VoxelGrid<deform::DeformationVoxel> ReadGridFile(const std::string& path, std::size_t max_bytes) {
+  if (const std::optional<std::string> why = internal::NotARegularFile(path))
+    throw FileError(path, "cannot open grid file (" + *why + ")");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw FileError(path, "cannot open grid file (no such file)");
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
   if (ec) throw FileError(path, "cannot read the size of the grid file: " + ec.message());
   File f(std::fopen(path.c_str(), "rb"));

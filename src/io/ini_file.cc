@@ -11,6 +11,8 @@
 
 #include <pliant/core/number_parser.h>
 
+#include "input_file.h"
+
 namespace pliant::io {
 namespace {
 
@@ -210,10 +212,10 @@ void IniSection::Override(const std::string& key, const std::string& value, cons
 // ------------------------------------------------------------------------------------- IniFile
 
 IniFile IniFile::Load(const std::string& path, const IniParseOptions& options) {
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw FileError(path, "cannot open file: no such file");
-  if (std::filesystem::is_directory(status)) throw FileError(path, "cannot read file: it is a directory");
+  if (const std::optional<std::string> why = internal::NotARegularFile(path)) {
+    if (*why == "a directory") throw FileError(path, "cannot read file: it is a directory");
+    throw FileError(path, "cannot open file: " + *why);
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw FileError(path, "cannot open file for reading");
   std::string text;

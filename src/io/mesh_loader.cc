@@ -20,6 +20,7 @@
 
 #include <pliant/core/error.h>
 
+#include "input_file.h"
 #include "ply_header.h"
 #include "xml_depth.h"
 
@@ -60,10 +61,9 @@ const MeshFormat& FormatOf(const std::string& path) {
 
 /// Size checks before assimp sees the file.
 void CheckFile(const std::string& path, const MeshLoadOptions& options) {
+  if (const std::optional<std::string> why = internal::NotARegularFile(path))
+    throw FileError(path, "cannot open mesh file (" + *why + ")");
   std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) throw FileError(path, "cannot open mesh file (no such file)");
-  if (!std::filesystem::is_regular_file(status)) throw FileError(path, "cannot open mesh file (not a regular file)");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw FileError(path, "cannot read the size of the mesh file: " + ec.message());
   if (size == 0) throw FileError(path, "the mesh file is empty");

@@ -25,6 +25,7 @@
 
 #include <pliant/io/file_error.h>
 
+#include "input_file.h"
 #include "xml_depth.h"
 
 namespace pliant::io {
@@ -124,10 +125,12 @@ urdf::ModelInterfaceSharedPtr ParseUrdf(const std::string& path, const std::stri
 }
 
 std::string ReadUrdfFile(const std::string& path) {
+  if (const std::optional<std::string> why = internal::NotARegularFile(path)) {
+    if (*why == "no such file") FailFile(path, "file does not exist");
+    if (*why == "a directory") FailFile(path, "is a directory, not a URDF file");
+    FailFile(path, "is " + *why + ", not a URDF file");
+  }
   std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) FailFile(path, "file does not exist");
-  if (fs::is_directory(status)) FailFile(path, "is a directory, not a URDF file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxUrdfBytes)
     FailFile(path, "file is " + std::to_string(size) + " bytes, more than the " + std::to_string(kMaxUrdfBytes) +

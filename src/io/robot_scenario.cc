@@ -87,7 +87,7 @@ void ReadRobotSection(const IniSection& s, const fs::path& file_dir, RobotSectio
   for (const IniEntry& e : s.entries()) {
     if (e.key.rfind("material.", 0) != 0) continue;
     e.MarkConsumed();
-    robot->link_materials.push_back(RobotLinkMaterial{e.key.substr(9), AsMaterial(e)});
+    robot->link_materials.push_back(RobotLinkMaterial{e.key.substr(9), AsMaterial(e), e});
   }
   if (const IniEntry* e = s.Find("self_collision")) robot->self_collision = e->AsBool();
   if (const IniEntry* e = s.Find("self_collision.ignore")) ReadIgnoredPairs(*e, robot);
@@ -172,15 +172,22 @@ model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario) {
     throw ConfigError(scenario.source + ": start.q has " + std::to_string(scenario.start_q.size()) +
                           " values, robot '" + tree.name() + "' has " + std::to_string(n) + " coordinates",
                       scenario.source, 0);
+  const auto no_link = [&](const std::string& name) {
+    std::string known;
+    for (const model::Link& link : tree.links()) known += (known.empty() ? "" : ", ") + link.name;
+    return "robot '" + tree.name() + "' has no link '" + name + "' (links: " + known + ")";
+  };
   for (const auto& [first, second] : scenario.robot.self_collision_ignore)
     for (const std::string& name : {first, second})
       if (tree.FindLink(name) < 0) {
-        std::string known;
-        for (const model::Link& link : tree.links()) known += (known.empty() ? "" : ", ") + link.name;
-        const std::string problem = "robot '" + tree.name() + "' has no link '" + name + "' (links: " + known + ")";
-        if (scenario.robot.self_collision_ignore_entry) scenario.robot.self_collision_ignore_entry->Fail(problem);
-        throw ConfigError(scenario.source + ": self_collision.ignore: " + problem, scenario.source, 0);
+        if (scenario.robot.self_collision_ignore_entry) scenario.robot.self_collision_ignore_entry->Fail(no_link(name));
+        throw ConfigError(scenario.source + ": self_collision.ignore: " + no_link(name), scenario.source, 0);
       }
+  for (const RobotLinkMaterial& m : scenario.robot.link_materials)
+    if (tree.FindLink(m.link) < 0) {
+      if (m.entry) m.entry->Fail(no_link(m.link));
+      throw ConfigError(scenario.source + ": material." + m.link + ": " + no_link(m.link), scenario.source, 0);
+    }
   return tree;
 }
 

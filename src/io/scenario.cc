@@ -239,7 +239,8 @@ ScenarioBody ReadBodySection(const IniSection& s) {
 
 // The lattice PointBody::FromShapes will allocate, checked against the cap before it does.
 void CheckBodyLattice(const IniSection& body_section, const ScenarioBody& b, std::size_t max_bytes) {
-  const IniEntry& blame = *body_section.Find("resolution");
+  // The entry that sets the lattice's size: lattice_max when a range is given, else resolution.
+  const IniEntry& blame = *body_section.Find(b.sampling.use_lattice_range ? "lattice_max" : "resolution");
   Eigen::Vector3i count;
   if (b.sampling.use_lattice_range) {
     const Eigen::Vector3i lo = b.sampling.lattice_min, hi = b.sampling.lattice_max;

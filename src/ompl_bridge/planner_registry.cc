@@ -235,13 +235,14 @@ ob::PlannerPtr PlannerRegistry::Allocate(const std::string& name, const ob::Spac
     }
     // OMPL declares most numeric parameters with a range suggestion "lo:step:hi" but its
     // setters do not enforce it: a negative range or goal bias was silently taken as "auto".
-    // The lower end is a real bound for every planner we register (the upper one is not:
-    // OMPL.app scenes need ranges past 10000).
+    // A suggestion starting at 0 or above makes a negative value an error. The suggestion itself
+    // is no bound: LazyPRM's max_nearest_neighbors suggests 8 and defaults to 0, and OMPL.app
+    // scenes need ranges past the suggested 10000.
     if (const std::optional<double> lo = SuggestedMinimum(set.getParam(param)->getRangeSuggestion())) {
       const std::optional<double> v = core::ParseDouble(value);
-      PLIANT_THROW_UNLESS(!v || *v >= *lo, "PlannerRegistry: planner '" << key << "' parameter '" << param
-                                                                        << "': invalid value '" << value
-                                                                        << "' (must be >= " << *lo << ")");
+      PLIANT_THROW_UNLESS(!v || *lo < 0.0 || *v >= 0.0, "PlannerRegistry: planner '"
+                                                            << key << "' parameter '" << param << "': invalid value '"
+                                                            << value << "' (must be >= 0)");
     }
     bool accepted = false;
     std::string reason = "OMPL rejected the value";

@@ -104,6 +104,8 @@ TEST_F(VoxelizeCli, ErrorsAreClearAndWriteNothing) {
        "no part of " + Mesh("two_parts.dae") + " is named 'middle' (parts: left, right)"},
       {"voxelize " + std::string(PLIANT_TEST_FIXTURE_DIR) + "/broken/corrupt.dae -r 0.1 --out X", "corrupt.dae: cannot import"},
       {"voxelize " + Mesh("box_1x2x3.stl") + " -r 1e-5 --out X", "exceeds the limit"},
+      {"voxelize " + Mesh("box_1x2x3.stl") + " -r 0.1 --padding 1e30 --out X",
+       "--padding 1e+30 and --margin 1 put 1e+31 cells of 0.1 m around the mesh, more than a grid can hold"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.args);

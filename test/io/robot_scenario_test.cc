@@ -134,6 +134,14 @@ TEST(RobotScenario, UnknownLinkInThePairListNamesFileLineKeyAndValue) {
                    "link 'gripper' (links: base, l1, l2, wrist, l3, flange, tool)");
 }
 
+TEST(RobotScenario, UnknownLinkOfAMaterialOverrideNamesFileLineKeyAndValue) {
+  const std::string path = Write("unknown_material_link", "material.gripper = 0 2\n");
+  const RobotScenario s = LoadRobotScenario(path);
+  EXPECT_EQ(ConfigErrorOf([&] { LoadScenarioRobot(s); }),
+            path + ":7: [pliant.robot] material.gripper = '0 2': robot 'folding_arm' has no link 'gripper' "
+                   "(links: base, l1, l2, wrist, l3, flange, tool)");
+}
+
 TEST(RobotScenario, ExactModeRejectsCarvedRigidShapesAndDeformableLinks) {
   const std::string carve = Write("carve", "", "[pliant.box.hole]\ncenter = 0 0.5 0.08\nsize = 0.02 0.02 0.2\nmaterial = empty\n");
   EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(carve); })

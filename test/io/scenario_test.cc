@@ -378,6 +378,12 @@ TEST(ScenarioBadInput, BadGridAndBodyOptions) {
             "s.cfg:22: [pliant.body] lattice_max = '1 -1 1': lattice_max must be >= lattice_min on every axis");
   EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\nlattice_min = 0 0 0\n")),
             "s.cfg:19: [pliant.body] needs both lattice_min and lattice_max, or neither");
+  // A lattice range too large for the cap blames the range, not the resolution.
+  EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\n"
+                                                                 "lattice_min = -9999 -9999 -9999\n"
+                                                                 "lattice_max = 9999 9999 9999\n"))
+                .rfind("s.cfg:22: [pliant.body] lattice_max = '9999 9999 9999': the body lattice of", 0),
+            0u);
   EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\ninclude_empty = 2\n")),
             "s.cfg:21: [pliant.body] include_empty = '2': expected true/false, 1/0, yes/no or on/off");
 }

@@ -26,6 +26,7 @@ namespace pliant::io {
 struct RobotLinkMaterial {
   std::string link;                                                        ///< Link name.
   deform::DeformationVoxel voxel = deform::DeformationVoxel::Rigid(1.0f);  ///< Its points' material.
+  std::optional<IniEntry> entry;  ///< The `material.LINK` entry, kept for errors that name its file:line.
 };
 
 /// How a robot scenario judges its rigid environment shapes (`rigid_environment`).
