@@ -73,28 +73,42 @@ fi
 if ((fuzz_seconds > 0)); then
   corpus=$(mktemp -d)
   trap 'rm -rf "$corpus"' EXIT
-  mkdir -p "$corpus/scenario_fuzzer" "$corpus/grid_file_fuzzer"
+  fuzzers=(scenario_fuzzer grid_file_fuzzer urdf_fuzzer calibration_csv_fuzzer mesh_precheck_fuzzer)
+  for f in "${fuzzers[@]}"; do mkdir -p "$corpus/$f"; done
   cp data/scenarios/*.cfg test/data/scenarios/*.cfg "$corpus/scenario_fuzzer/"
   cp test/fuzz/seeds/*.pgrid test/data/broken/*.pgrid "$corpus/grid_file_fuzzer/"
-  # Both fuzzers at once (one core each); any crash, leak, timeout or sanitizer report fails.
-  pids=()
-  for f in scenario_fuzzer grid_file_fuzzer; do
-    (cd "$corpus" && "$build_dir/test/fuzz/$f" "$corpus/$f" -max_total_time="$fuzz_seconds" \
-      -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$corpus/$f-" \
-      >"$corpus/$f.log" 2>&1) &
-    pids+=($!)
-  done
+  cp test/data/urdf/*.urdf test/data/urdf/broken/*.urdf "$corpus/urdf_fuzzer/"
+  cp test/fuzz/seeds/*.csv "$corpus/calibration_csv_fuzzer/"
+  cp test/data/meshes/*.ply test/data/meshes/*.dae test/data/broken/*.ply "$corpus/mesh_precheck_fuzzer/"
+  # Two fuzzers at a time (one core each), each for fuzz_seconds; any crash, leak, timeout or
+  # sanitizer report fails.
   failed=0
-  for i in 0 1; do
-    f=$([[ $i == 0 ]] && echo scenario_fuzzer || echo grid_file_fuzzer)
-    if wait "${pids[$i]}"; then
-      echo "sanitize: $f: $(grep -E '^stat::number_of_executed_units' "$corpus/$f.log" | awk '{print $2}') inputs, no finding"
+  run_one() {
+    (cd "$corpus" && "$build_dir/test/fuzz/$1" "$corpus/$1" -max_total_time="$fuzz_seconds" \
+      -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$corpus/$1-" \
+      >"$corpus/$1.log" 2>&1)
+  }
+  report() {
+    if (($2 == 0)); then
+      echo "sanitize: $1: $(grep -E '^stat::number_of_executed_units' "$corpus/$1.log" | awk '{print $2}') inputs, no finding"
     else
       failed=1
-      echo "sanitize: $f FAILED; its log and the input that failed:"
-      tail -n 60 "$corpus/$f.log"
-      for a in "$corpus/$f-"*; do [[ -f "$a" ]] && { echo "--- $a (base64)"; base64 "$a"; }; done
+      echo "sanitize: $1 FAILED; its log and the input that failed:"
+      tail -n 60 "$corpus/$1.log"
+      for a in "$corpus/$1-"*; do [[ -f "$a" ]] && { echo "--- $a (base64)"; base64 "$a"; }; done
     fi
+  }
+  for ((i = 0; i < ${#fuzzers[@]}; i += 2)); do
+    first=${fuzzers[$i]}
+    second=${fuzzers[$((i + 1))]:-}
+    run_one "$first" &
+    pid=$!
+    status2=0
+    if [[ -n "$second" ]]; then run_one "$second" || status2=$?; fi
+    status1=0
+    wait "$pid" || status1=$?
+    report "$first" "$status1"
+    [[ -n "$second" ]] && report "$second" "$status2"
   done
   stage_done fuzz
   ((failed == 0)) || exit 1
