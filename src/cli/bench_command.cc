@@ -27,6 +27,7 @@
 #include <nlohmann/json.hpp>
 
 #include <pliant/core/number_parser.h>
+#include <pliant/io/atomic_file.h>
 #include <pliant/io/benchmark_log.h>
 
 #include "bench_internal.h"
@@ -311,7 +312,7 @@ std::string LogFile(const BenchOptions& options, const io::BenchmarkConfig& conf
     out = (fs::path(config.benchmark.output) / file).string();
   }
   const fs::path dir = fs::path(out).parent_path();
-  if (!dir.empty()) fs::create_directories(dir);
+  CreateOutputFolder(dir.string());
   return out;
 }
 
@@ -434,6 +435,7 @@ int RunBench(const BenchOptions& options, const std::string& argv0) {
   const std::vector<BenchPlanner> built = BuildPlanners(config, options, &selected);
   const std::vector<PlannedRun> plan = PlanRuns(config, selected, shard);
   const std::string out = LogFile(options, config, shard);
+  { io::AtomicFile preflight(out); }  // a log that cannot be written fails now, not after every run
   std::vector<std::size_t> log_index;
   io::BenchmarkLog log = LogHeader(config, built, selected, shard, &log_index);
 

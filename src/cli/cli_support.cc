@@ -49,6 +49,14 @@ std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>
   return result;
 }
 
+void CreateOutputFolder(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw FileError(dir, "cannot create the output folder: " + ec.message());
+  if (!fs::is_directory(dir, ec)) throw FileError(dir, "cannot create the output folder: a file of that name exists");
+}
+
 namespace {
 
 class StderrOutputHandler final : public ompl::msg::OutputHandler {

@@ -25,6 +25,11 @@ std::map<std::string, std::string> ParseKeyValues(const std::vector<std::string>
 /// Every output file of the CLI is written whole or not at all, over regular files only.
 using io::WriteFileAtomically;
 
+/// Creates the output folder `dir` and any missing parents (every command's --out does, so that
+/// `--out a/b/c` behaves the same everywhere); "" is the current folder.
+/// @throws FileError naming `dir` if a path component is a file or the folder cannot be made.
+void CreateOutputFolder(const std::string& dir);
+
 /// Routes OMPL's log to stderr (so stdout stays clean for --json) at the given verbosity.
 void RouteOmplLogToStderr(bool verbose);
 

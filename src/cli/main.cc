@@ -160,26 +160,25 @@ Subcommand AddValidate(CLI::App& app, ValidateOptions& validate, const std::stri
 
 // Runs the parsed subcommand; an error is printed on stderr with exit code 1.
 // The error object a --json run prints on stdout (docs/file_formats.md, "Errors"), so that a
-// script reading stdout never gets an empty document: the message and, where known, the file,
-// line, section, key and value.
+// script reading stdout never gets an empty document: the message, its kind and, where known, the
+// file, line, section, key and value. Flat, as `pliant bench-run`'s {"error": …}.
 nlohmann::json ErrorJson(const std::string& kind, const std::string& message) {
-  return {{"error", {{"kind", kind}, {"message", message}}}};
+  return {{"error", message}, {"kind", kind}};
 }
 
 nlohmann::json ErrorJson(const std::exception& e) {
   if (const auto* c = dynamic_cast<const ConfigError*>(&e)) {
     nlohmann::json j = ErrorJson("config", e.what());
-    nlohmann::json& error = j["error"];
-    if (!c->file().empty()) error["file"] = c->file();
-    if (c->line() > 0) error["line"] = c->line();
-    if (!c->section().empty()) error["section"] = c->section();
-    if (!c->key().empty()) error["key"] = c->key();
-    if (!c->value().empty()) error["value"] = c->value();
+    if (!c->file().empty()) j["file"] = c->file();
+    if (c->line() > 0) j["line"] = c->line();
+    if (!c->section().empty()) j["section"] = c->section();
+    if (!c->key().empty()) j["key"] = c->key();
+    if (!c->value().empty()) j["value"] = c->value();
     return j;
   }
   if (const auto* f = dynamic_cast<const FileError*>(&e)) {
     nlohmann::json j = ErrorJson("file", e.what());
-    j["error"]["file"] = f->path();
+    j["file"] = f->path();
     return j;
   }
   if (dynamic_cast<const ArgumentError*>(&e) != nullptr) return ErrorJson("argument", e.what());
@@ -188,7 +187,7 @@ nlohmann::json ErrorJson(const std::exception& e) {
 
 // Prints an error (stderr always; with --json also the error object on stdout) and returns 1.
 int ReportError(const nlohmann::json& error, bool json) {
-  std::cerr << "pliant: error: " << error["error"]["message"].get<std::string>() << std::endl;
+  std::cerr << "pliant: error: " << error["error"].get<std::string>() << std::endl;
   if (json) std::cout << error.dump() << std::endl;
   return 1;
 }

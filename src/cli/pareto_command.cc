@@ -259,7 +259,7 @@ nlohmann::json RunsJson(const planning::ParetoSweepResult& r) {
 // into `out_dir`; returns the file names written.
 std::vector<std::string> WriteParetoFiles(const planning::ParetoSweepResult& r, const deform::DeformationCostModel& model,
                                           const std::string& name, const std::string& out_dir) {
-  std::filesystem::create_directories(out_dir);
+  CreateOutputFolder(out_dir);
   const std::filesystem::path dir(out_dir);
   WriteFileAtomically((dir / "pareto.csv").string(), [&](std::ostream& out) { WriteParetoCsv(r, out); });
   WriteFileAtomically((dir / "classes.csv").string(), [&](std::ostream& out) { WriteClassesCsv(r, out); });

@@ -103,7 +103,7 @@ void PrintResult(const PlanRun& run, std::ostream& out) {
 
 void WritePlanFiles(const std::string& out_dir, const PlanRun& run, const FileWriter& path_csv,
                     const std::vector<std::pair<std::string, FileWriter>>& scene) {
-  std::filesystem::create_directories(out_dir);
+  CreateOutputFolder(out_dir);
   const std::filesystem::path dir(out_dir);
   if (run.solved) WriteFileAtomically((dir / "path.csv").string(), path_csv);
   for (const auto& [name, write] : scene) WriteFileAtomically((dir / name).string(), write);

@@ -215,6 +215,7 @@ int RunVoxelize(const VoxelizeOptions& options) {
   const PartGroups groups = GroupParts(parts, rules, options.mesh);
   const grid::VoxelGrid<deform::DeformationVoxel> grid = Rasterize(groups, rules, options);
   const double voxelize_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  CreateOutputFolder(std::filesystem::path(options.out).parent_path().string());
   io::WriteGridFile(options.out, grid);
 
   const grid::GridGeometry& geometry = grid.geometry();

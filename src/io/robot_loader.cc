@@ -148,34 +148,36 @@ std::string ReadUrdfFile(const std::string& path) {
   return xml;
 }
 
-// Element names of <robot>'s `tag` children in document order (urdfdom keeps them in maps).
-std::vector<std::string> DocumentOrder(const std::string& xml, const char* tag) {
-  std::vector<std::string> names;
-  TiXmlDocument doc;
-  doc.Parse(xml.c_str());
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  for (const TiXmlElement* e = robot ? robot->FirstChildElement(tag) : nullptr; e; e = e->NextSiblingElement(tag))
-    if (const char* name = e->Attribute("name")) names.emplace_back(name);
-  return names;
-}
+// What the parsed urdfdom model no longer tells, read from the XML in one TinyXML pass: the
+// document order of links and joints (urdfdom keeps them in maps), and the number of <collision>
+// children of each link (urdfdom drops a collision element whose <origin> or <geometry> does not
+// parse, logging only, so the model alone cannot tell a link without collision geometry from one
+// whose geometry was thrown away).
+struct DocumentFacts {
+  std::vector<std::string> links, joints;
+  std::unordered_map<std::string, std::size_t> collisions, visuals;
+};
 
-// Number of <collision> children of each <link> of <robot>: urdfdom drops a collision element
-// whose <origin> or <geometry> does not parse (logging only), so the parsed model alone cannot
-// tell a link without collision geometry from one whose geometry was thrown away.
-std::unordered_map<std::string, std::size_t> CollisionCounts(const std::string& xml) {
-  std::unordered_map<std::string, std::size_t> counts;
+DocumentFacts ReadDocumentFacts(const std::string& xml) {
+  DocumentFacts facts;
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   const TiXmlElement* robot = doc.FirstChildElement("robot");
-  for (const TiXmlElement* link = robot ? robot->FirstChildElement("link") : nullptr; link;
-       link = link->NextSiblingElement("link")) {
-    const char* name = link->Attribute("name");
+  for (const TiXmlElement* e = robot ? robot->FirstChildElement() : nullptr; e; e = e->NextSiblingElement()) {
+    const char* name = e->Attribute("name");
     if (name == nullptr) continue;
-    std::size_t n = 0;
-    for (const TiXmlElement* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) ++n;
-    counts[name] = n;
+    if (e->ValueStr() == "joint") {
+      facts.joints.emplace_back(name);
+    } else if (e->ValueStr() == "link") {
+      facts.links.emplace_back(name);
+      for (const char* tag : {"collision", "visual"}) {
+        std::size_t n = 0;
+        for (const TiXmlElement* c = e->FirstChildElement(tag); c; c = c->NextSiblingElement(tag)) ++n;
+        (tag[0] == 'c' ? facts.collisions : facts.visuals)[name] = n;
+      }
+    }
   }
-  return counts;
+  return facts;
 }
 
 // Map values in the order of `order`, then any the order does not mention.
@@ -330,22 +332,30 @@ model::KinematicTree LoadRobot(const std::string& path, const RobotLoaderOptions
   const fs::path base_dir = fs::absolute(fs::path(path)).parent_path();
   try {
     model::KinematicTreeBuilder builder(urdf_model->getName());
-    const std::unordered_map<std::string, std::size_t> written = CollisionCounts(xml);
-    for (const urdf::LinkSharedPtr& link : InOrder(urdf_model->links_, DocumentOrder(xml, "link"))) {
+    const DocumentFacts facts = ReadDocumentFacts(xml);
+    for (const urdf::LinkSharedPtr& link : InOrder(urdf_model->links_, facts.links)) {
       std::vector<model::CollisionGeometry> collisions;
       const std::string who = "link '" + link->name + "'";
       for (const urdf::CollisionSharedPtr& c : link->collision_array)
         if (c) collisions.push_back(ToGeometry(*c, who, base_dir, options));
       if (collisions.empty() && link->collision)
         collisions.push_back(ToGeometry(*link->collision, who, base_dir, options));
-      const auto n = written.find(link->name);
-      if (n != written.end() && collisions.size() < n->second)
+      // Visuals are not used, but a file urdfdom half-read is not one to plan with (checked first:
+      // urdfdom then drops the link's collisions too).
+      const auto v = facts.visuals.find(link->name);
+      std::size_t visuals = link->visual_array.size();
+      if (visuals == 0 && link->visual) visuals = 1;
+      if (v != facts.visuals.end() && visuals < v->second)
+        Fail(who + ": " + std::to_string(v->second - visuals) + " of its " + std::to_string(v->second) +
+             " <visual> elements could not be read (urdfdom drops one whose <origin> or <geometry> does not parse)");
+      const auto n = facts.collisions.find(link->name);
+      if (n != facts.collisions.end() && collisions.size() < n->second)
         Fail(who + ": " + std::to_string(n->second - collisions.size()) + " of its " + std::to_string(n->second) +
              " <collision> elements could not be read (urdfdom drops one whose <origin> or <geometry> does not "
              "parse, e.g. a value that is not a finite number)");
       builder.AddLink(link->name, std::move(collisions));
     }
-    for (const urdf::JointSharedPtr& joint : InOrder(urdf_model->joints_, DocumentOrder(xml, "joint")))
+    for (const urdf::JointSharedPtr& joint : InOrder(urdf_model->joints_, facts.joints))
       builder.AddJoint(ToJoint(*joint));
     return builder.Build();
   } catch (const std::exception& e) {

@@ -36,6 +36,7 @@ endif()
 # meshes come from PLIANT_SHARED_DATA_DIR and absent ones are skipped).
 if(PLIANT_WITH_OMPL)
   pliant_add_benchmark(voxelize_benchmark voxelize_benchmark.cc LIBS pliant::io)
+  pliant_add_benchmark(urdf_load_benchmark urdf_load_benchmark.cc LIBS pliant::io)  # 100 000-link chains
   target_compile_definitions(voxelize_benchmark PRIVATE PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}")
 endif()
 

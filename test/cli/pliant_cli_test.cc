@@ -226,7 +226,7 @@ TEST(PliantCli, JsonErrorsAreOneObjectOnStdout) {
   const struct {
     std::string args;
     std::string kind;
-    std::string field;  // an extra member of "error" that must be present, or ""
+    std::string field;  // a member besides "error" and "kind" that must be present, or ""
   } cases[] = {
       {"plan /no/such.cfg --json", "file", "file"},
       {"info " + triple + " -D pliant.grid:resolution=-1 --json", "config", "key"},
@@ -242,10 +242,10 @@ TEST(PliantCli, JsonErrorsAreOneObjectOnStdout) {
     const CliRun run = RunPliant(c.args);
     EXPECT_EQ(run.exit_code, 1) << run.out;
     const nlohmann::json j = nlohmann::json::parse(run.out);  // exactly one object: parse() rejects trailing text
-    ASSERT_TRUE(j.contains("error")) << run.out;
-    EXPECT_EQ(j["error"]["kind"], c.kind) << run.out;
-    EXPECT_FALSE(j["error"]["message"].get<std::string>().empty());
-    if (!c.field.empty()) EXPECT_TRUE(j["error"].contains(c.field)) << run.out;
+    ASSERT_TRUE(j.contains("error") && j["error"].is_string()) << run.out;
+    EXPECT_EQ(j["kind"], c.kind) << run.out;
+    EXPECT_FALSE(j["error"].get<std::string>().empty());
+    if (!c.field.empty()) EXPECT_TRUE(j.contains(c.field)) << run.out;
   }
   // Without --json, stdout stays empty.
   EXPECT_EQ(RunPliant("plan /no/such.cfg").out, "");

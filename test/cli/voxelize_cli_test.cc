@@ -116,6 +116,14 @@ TEST_F(VoxelizeCli, ErrorsAreClearAndWriteNothing) {
   }
 }
 
+// `--out` into folders that do not exist yet creates them, as every other command's --out does.
+TEST_F(VoxelizeCli, OutputFoldersAreCreated) {
+  const std::string out = Out("new/nested/x.pgrid");
+  const CliRun run = RunPliant("voxelize " + Mesh("box_1x2x3.stl") + " -r 0.25 --out " + out, true);
+  EXPECT_EQ(run.exit_code, 0) << run.out;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out));
+}
+
 // `--out` onto a device is refused (it used to replace the device node with a regular file).
 TEST_F(VoxelizeCli, OutputOntoADeviceIsRefused) {
   const CliRun run = RunPliant("voxelize " + Mesh("box_1x2x3.stl") + " -r 0.25 --out /dev/full", true);

@@ -149,6 +149,7 @@ const std::vector<BrokenCase>& BrokenCorpus() {
       {"nan_origin.urdf", {"Unable to parse component [nan]", "joint [j1]"}},
       {"nan_collision_origin.urdf", {"link 'arm': 1 of its 1 <collision> elements could not be read"}},
       {"abc_collision_origin.urdf", {"link 'arm': 1 of its 1 <collision> elements could not be read"}},
+      {"abc_visual_origin.urdf", {"link 'arm': 1 of its 1 <visual> elements could not be read"}},
       {"inf_limit.urdf", {"upper value (1e999) is not a valid float", "joint [j1]"}},
       {"reversed_limits.urdf", {"joint 'j1': lower limit 0.5 is greater than upper limit -0.5"}},
       {"zero_axis.urdf", {"joint 'j1': axis must be a unit vector, got (0 0 0)"}},
