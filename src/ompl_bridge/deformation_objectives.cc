@@ -11,6 +11,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <pliant/core/error.h>
+#include <pliant/ompl_bridge/internal/motion_cost_cache.h>
 #include <pliant/ompl_bridge/internal/sub_state_costs.h>
 
 #include "checked_space_information.h"
@@ -23,7 +24,8 @@ DeformationIntegralObjective::DeformationIntegralObjective(const ob::SpaceInform
                                                            double resolution)
     : StateCostIntegralObjective(si, /*enableMotionCostInterpolation=*/true),
       sampler_(internal::CheckedSpaceInformation(si, "DeformationIntegralObjective").get(), std::move(cost),
-               resolution) {
+               resolution),
+      cache_(std::make_shared<internal::MotionCostCache>(si->getStateSpace())) {
   description_ = "Deformation Integral";
 }
 
@@ -32,9 +34,11 @@ ob::Cost DeformationIntegralObjective::stateCost(const ob::State* s) const {
 }
 
 ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const std::optional<double> total = internal::TrapezoidIntegral(
-      sampler_, s1, s2, si_->distance(s1, s2), [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
-  return total ? ob::Cost(*total) : infiniteCost();
+  return ob::Cost(cache_->Get(s1, s2, [&] {
+    const std::optional<double> total = internal::TrapezoidIntegral(
+        sampler_, s1, s2, si_->distance(s1, s2), [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
+    return total ? *total : infiniteCost().value();
+  }));
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -42,7 +46,8 @@ DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr
                                                    double path_length_weight, double resolution)
     : MechanicalWorkOptimizationObjective(si, path_length_weight),
       sampler_(internal::CheckedSpaceInformation(si, "DeformationWorkObjective").get(), std::move(cost),
-               resolution) {
+               resolution),
+      cache_(std::make_shared<internal::MotionCostCache>(si->getStateSpace())) {
   PLIANT_THROW_UNLESS(std::isfinite(path_length_weight) && path_length_weight >= 0.0,
                       "DeformationWorkObjective: path_length_weight must be finite and >= 0, got "
                           << path_length_weight);
@@ -54,10 +59,11 @@ ob::Cost DeformationWorkObjective::stateCost(const ob::State* s) const {
 }
 
 ob::Cost DeformationWorkObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const std::optional<double> work = internal::PositiveIncrements(
-      sampler_, s1, s2, [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
-  if (!work) return infiniteCost();
-  return ob::Cost(*work + pathLengthWeight_ * si_->distance(s1, s2));
+  return ob::Cost(cache_->Get(s1, s2, [&] {
+    const std::optional<double> work = internal::PositiveIncrements(
+        sampler_, s1, s2, [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
+    return work ? *work + pathLengthWeight_ * si_->distance(s1, s2) : infiniteCost().value();
+  }));
 }
 
 // ----------------------------------------------------------------------------------------------
@@ -67,6 +73,7 @@ WeightedDeformationObjective::WeightedDeformationObjective(const ob::SpaceInform
     : OptimizationObjective(si),
       sampler_(internal::CheckedSpaceInformation(si, "WeightedDeformationObjective").get(), std::move(cost),
                resolution),
+      cache_(std::make_shared<internal::MotionCostCache>(si->getStateSpace())),
       p_(p),
       variant_(variant) {
   PLIANT_THROW_UNLESS(p >= 0.0 && p <= 1.0, "WeightedDeformationObjective: p must be in [0, 1], got " << p);
@@ -84,10 +91,11 @@ ob::Cost WeightedDeformationObjective::stateCost(const ob::State* s) const {
 }
 
 ob::Cost WeightedDeformationObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
-  const deform::PathCost d =
-      sampler_.cost().model().EvaluatePathCost(sampler_.Configurations(s1, s2), variant_, /*charge_first_state=*/false);
-  if (!d.feasible) return infiniteCost();
-  return ob::Cost((1.0 - p_) * si_->distance(s1, s2) + p_ * d.cost);
+  return ob::Cost(cache_->Get(s1, s2, [&] {
+    const deform::PathCost d = sampler_.cost().model().EvaluatePathCost(sampler_.Configurations(s1, s2), variant_,
+                                                                        /*charge_first_state=*/false);
+    return d.feasible ? (1.0 - p_) * si_->distance(s1, s2) + p_ * d.cost : infiniteCost().value();
+  }));
 }
 
 ob::Cost WeightedDeformationObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {

@@ -23,10 +23,13 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-/// Parameters whose OMPL defaults do not scale with the space: geometric SST's range is an
-/// absolute 5 (larger than this 1.6 m box).
+/// Parameters whose OMPL defaults do not scale with the space. Geometric SST's are absolute
+/// (range 5, selection radius 5, pruning radius 3; its setup() has no SelfConfig): in this 1.6 m
+/// box every new state falls within the pruning radius of the start's witness and must beat the
+/// start's zero cost, so SST never adds a state. Radii scaled to the box, it solves in
+/// milliseconds (docs/decisions.md).
 std::map<std::string, std::string> Overrides(const std::string& name) {
-  if (name == "sst") return {{"range", "0.3"}};
+  if (name == "sst") return {{"range", "0.3"}, {"selection_radius", "0.2"}, {"pruning_radius", "0.1"}};
   return {};
 }
 
@@ -98,13 +101,14 @@ void ExpectValidSolution(const EasyScene& scene, const std::string& name) {
 
 class PlannerConformance : public ::testing::TestWithParam<std::string> {};
 
-/// Planners that do not solve this scene within the limit with OMPL's defaults, found by this
-/// suite and not yet understood: they are skipped loudly here (the other cases still run).
+/// Planners that do not solve this scene within the limit with OMPL's defaults: they are
+/// skipped loudly here (the other cases still run). Measured (docs/decisions.md): OMPL 1.5.2's
+/// FMT* evaluates 4.8 M distinct motion costs (26.8 M calls) for the two solves, 12 s with the
+/// objectives' memo; BFMT* does not finish in 60 s.
 const std::map<std::string, std::string>& KnownUnsolved() {
   static const std::map<std::string, std::string> known = {
-      {"sst", "geometric SST adds no state beyond the start (even with range 0.3)"},
-      {"fmt", "FMT* with 1000 samples times out through the 0.6 m hole"},
-      {"bfmt", "BFMT* with 1000 samples times out through the 0.6 m hole"},
+      {"fmt", "FMT* needs ~6 s per solve here: millions of motion-cost evaluations at 1000 samples"},
+      {"bfmt", "BFMT* does not solve within 60 s: millions of motion-cost evaluations at 1000 samples"},
   };
   return known;
 }

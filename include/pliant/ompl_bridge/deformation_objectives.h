@@ -23,6 +23,10 @@
 
 namespace pliant::ompl_bridge {
 
+namespace internal {
+class MotionCostCache;  // internal/motion_cost_cache.h
+}  // namespace internal
+
 /// ∫ c(s) ds along each motion, for RRT*, PRM* and other cost-integral planners.
 ///
 /// stateCost(s) = c(s) (infinite if infeasible). motionCost(a, b) = Σ_k ½(c_k + c_{k+1})·d/n
@@ -50,6 +54,7 @@ class DeformationIntegralObjective final : public ompl::base::StateCostIntegralO
 
  private:
   MotionSampler sampler_;
+  std::shared_ptr<internal::MotionCostCache> cache_;  // motion costs by state values (FMT* asks again and again)
 };
 
 /// Mechanical work, the objective stock T-RRT and BiTRRT need.
@@ -89,6 +94,7 @@ class DeformationWorkObjective final : public ompl::base::MechanicalWorkOptimiza
 
  private:
   MotionSampler sampler_;
+  std::shared_ptr<internal::MotionCostCache> cache_;  // motion costs by state values (FMT* asks again and again)
 };
 
 /// The Pareto-weighted objective (1 − p)·length + p·deformation (thesis §3.2.3).
@@ -132,6 +138,7 @@ class WeightedDeformationObjective final : public ompl::base::OptimizationObject
 
  private:
   MotionSampler sampler_;
+  std::shared_ptr<internal::MotionCostCache> cache_;  // motion costs by state values (FMT* asks again and again)
   double p_;
   deform::PathCostVariant variant_;
 };
