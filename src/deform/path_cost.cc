@@ -4,6 +4,7 @@
 
 #include <pliant/deform/path_cost.h>
 
+#include <cmath>
 #include <cstdint>
 
 #include <pliant/core/error.h>
@@ -28,6 +29,7 @@ PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, Pa
         if (!s.feasible) return PathCost{false, 0.0};
         if (charge_first_state || k > 0) result.cost += s.cost;
       }
+    if (!std::isfinite(result.cost)) return PathCost{false, 0.0};  // a sum too large is infeasible
     return result;
   }
   internal::RemovedCells removed(environment == nullptr ? 0 : environment->geometry().num_cells());
@@ -40,6 +42,7 @@ PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, Pa
     if (charge_first_state || k > 0) result.cost += state_cost;
     for (const std::int64_t cell : touched) removed.insert(cell);
   }
+  if (!std::isfinite(result.cost)) return PathCost{false, 0.0};  // a sum too large is infeasible
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <pliant/deform/internal/state_cost_kernel.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -49,6 +50,11 @@ StateKernelPath Resolve(StateKernelPath path) {
 
 /// RunStateKernel with a resolved path: SIMD lanes, then the scalar tail.
 inline void RunResolved(StateKernelPath path, const StateKernelInput& in, StateKernelSums* sums) {
+  // The AVX2 gather indexes 32-bit words: 3·linear must fit int32, i.e. at most kMaxAvx2Cells
+  // cells; larger grids take the 4-lane path (same results, see the kernel header).
+  if (path == StateKernelPath::kAvx2 &&
+      static_cast<std::int64_t>(in.cells.nxy) * static_cast<std::int64_t>(in.cells.n[2]) > kMaxAvx2Cells)
+    path = PLIANT_DEFORM_VECTOR_KERNEL ? StateKernelPath::kLanes4 : StateKernelPath::kScalar;
   if (path == StateKernelPath::kAvx2) {
     Avx2StateKernel(in, sums);
   } else if (path == StateKernelPath::kLanes4) {
@@ -172,7 +178,10 @@ StateCost EvaluateStateKernel(const DeformationCostModel& model, const Eigen::Is
   });
   result.num_infeasible_points = sums.infeasible;
   result.num_out_of_bounds_points = sums.outside;
-  result.feasible = feasible && sums.infeasible == 0 && !(in.outside_is_fatal && sums.outside > 0);
+  // A total past the float range is infeasible on every path: the SIMD paths sum in float lanes,
+  // which overflow to inf there, while the scalar path sums in double; one rule keeps them agreeing.
+  result.feasible = feasible && sums.infeasible == 0 && !(in.outside_is_fatal && sums.outside > 0) &&
+                    sums.sum <= static_cast<double>(FLT_MAX);
   result.cost = result.feasible ? sums.sum : 0.0;
   return result;
 }
@@ -218,22 +227,22 @@ inline bool SweptScalar(const SweptInput& in, int begin, int end, double* cost, 
     const bool inside = in.cells.Cell(in.tree.x[i], in.tree.y[i], in.tree.z[i], &linear);
     if (!inside && in.outside_infeasible) return false;
     const DeformationVoxel& e = inside ? in.env[linear] : in.outside;
-    float d = e.deformability, s = e.sensitivity;
-    const bool material = d == 0.0f || s > 0.0f;  // DeformationVoxel::is_material
-    // Only material is ever removed; a removed cell costs nothing more, but a rigid one still
-    // blocks rigid points (D 0, S 0).
+    const float d = e.deformability, s = e.sensitivity;
+    const bool material = !(d == empty_d && s == 0.0f);  // DeformationVoxel::is_material
+    // Only material is ever removed. A removed cell costs nothing more (whichever side deformed
+    // there was charged once), but a rigid one still blocks rigid points.
     const bool gone = inside && material && in.removed.contains(linear);
-    if (gone) {
-      s = 0.0f;
-      if (d != 0.0f) d = empty_d;
-    }
     float c;
     int bad;
     PairCostKernel(d, s, in.tree.d[i], in.tree.s[i], &c, &bad);
+    if (gone) {
+      c = 0.0f;
+      bad = d == 0.0f && in.tree.d[i] == 0.0f;
+    }
     if (bad) return false;
     *cost += c;
     // Only body material deforms a cell; empty lattice points pass without removing it.
-    if (inside && !gone && material && (in.tree.d[i] == 0.0f || in.tree.s[i] > 0.0f)) touched->push_back(linear);
+    if (inside && !gone && material && !(in.tree.d[i] == empty_d && in.tree.s[i] == 0.0f)) touched->push_back(linear);
   }
   return true;
 }
@@ -268,18 +277,19 @@ inline bool SweptLanes4(const SweptInput& in, int begin, int end, double* cost, 
     ScalarGather{}(in.env, linear, &de, &se);
     de = inside ? de : outside_d;
     se = inside ? se : outside_s;
-    const Int4 candidate = inside & ((de == 0.0f) | (se > 0.0f));  // in material inside the grid
+    const Int4 candidate = inside & ~((de == 1.0f) & (se == 0.0f));  // in material inside the grid
     Int4 gone = {};
     if (any_removed && AnyLane(candidate))
       for (int k = 0; k < 4; ++k) gone[k] = candidate[k] && in.removed.contains(linear[k]) ? -1 : 0;
-    se = gone ? Float4{} : se;
-    de = (gone & (de != 0.0f)) ? Float4{} + 1.0f : de;  // removed soft → Empty (D 1, S 0)
     Float4 c;
     Int4 bad;
     PairCostKernel(de, se, bd, bs, &c, &bad);
+    // A removed cell costs nothing more; a removed rigid cell still blocks rigid points.
+    c = gone ? Float4{} : c;
+    bad = gone ? ((de == 0.0f) & (bd == 0.0f)) : bad;
     if (AnyLane(bad)) return false;
     *cost += static_cast<double>(c[0]) + c[1] + c[2] + c[3];
-    const Int4 deforms = candidate & ~gone & ((bd == 0.0f) | (bs > 0.0f));
+    const Int4 deforms = candidate & ~gone & ~((bd == 1.0f) & (bs == 0.0f));
     if (AnyLane(deforms))
       for (int k = 0; k < 4; ++k)
         if (deforms[k]) touched->push_back(linear[k]);

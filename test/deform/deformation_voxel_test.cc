@@ -33,11 +33,12 @@ TEST(DeformationVoxel, EmptyAndRigid) {
   EXPECT_EQ(sizeof(DeformationVoxel), 12u);
 }
 
-TEST(DeformationVoxel, MaterialMeansRigidOrSensitive) {
+TEST(DeformationVoxel, MaterialMeansAnythingButEmptySpace) {
   EXPECT_TRUE((DeformationVoxel{0.0f, 0.0f, 0}).is_material());  // rigid with S 0 still occupies
   EXPECT_TRUE((DeformationVoxel{0.5f, 0.5f, 1}).is_material());
   EXPECT_TRUE((DeformationVoxel{1.0f, kInf, 1}).is_material());
-  EXPECT_FALSE((DeformationVoxel{0.5f, 0.0f, 3}).is_material());
+  EXPECT_TRUE((DeformationVoxel{0.5f, 0.0f, 3}).is_material());  // charges a soft body (Eq. 3.1)
+  EXPECT_FALSE((DeformationVoxel{1.0f, 0.0f, 0}).is_material());
   EXPECT_FALSE((DeformationVoxel{1.0f, -0.0f, 0}).is_material());
 }
 

@@ -42,16 +42,24 @@ TEST(PairCost, RigidAgainstRigidIsInfeasibleWhateverTheSensitivities) {
   EXPECT_FALSE(PairCost(V(-0.0f, 1), V(0, 1)).has_value()) << "-0 is rigid";
 }
 
-TEST(PairCost, ZeroSensitivityOnEitherSideCostsNothing) {
+// Eq. 3.1 as the thesis writes it: zero sensitivity does not make a pair free; only empty space
+// (D 1, S 0) does. (The original code's "zero if either S is 0" made both cases below free.)
+TEST(PairCost, ZeroSensitivityIsNotFreeOnlyEmptySpaceIs) {
+  // A rigid robot with S_r = 0 pushing into tissue pays the tissue's S_e.
+  EXPECT_EQ(PairCost(V(0.5f, 2.0f), V(0.0f, 0.0f)), std::optional<double>(2.0));
+  // A soft robot against a rigid wall with S_e = 0 pays its own S_r.
+  EXPECT_EQ(PairCost(V(0.0f, 0.0f), V(0.5f, 3.0f)), std::optional<double>(3.0));
+  // Both soft, one side insensitive: the other side's share.
+  EXPECT_NEAR(*PairCost(V(0.25f, 0.0f), V(0.75f, 4.0f)), 0.75 * 4.0, 1e-6);
+  // Empty space on either side is free, and S = -0 counts as 0.
   for (float d : Deformabilities())
     for (float s : Sensitivities()) {
-      for (float other_d : {0.0f, d, 1.0f}) {
-        if (d == 0.0f && other_d == 0.0f) continue;
-        EXPECT_EQ(PairCost(V(d, 0), V(other_d, s)), std::optional<double>(0.0)) << d << " " << other_d << " " << s;
-        EXPECT_EQ(PairCost(V(other_d, s), V(d, 0)), std::optional<double>(0.0)) << d << " " << other_d << " " << s;
-      }
+      EXPECT_EQ(PairCost(V(1.0f, 0.0f), V(d, s)), std::optional<double>(0.0)) << d << " " << s;
+      EXPECT_EQ(PairCost(V(d, s), V(1.0f, 0.0f)), std::optional<double>(0.0)) << d << " " << s;
     }
-  EXPECT_EQ(PairCost(V(0.5f, -0.0f), V(0.5f, 1)), std::optional<double>(0.0)) << "S = -0 is empty";
+  EXPECT_EQ(PairCost(V(1.0f, -0.0f), V(0.5f, 1)), std::optional<double>(0.0)) << "S = -0 is empty";
+  // Rigid against rigid stays infeasible whatever the sensitivities.
+  EXPECT_EQ(PairCost(V(0.0f, 0.0f), V(0.0f, 0.0f)), std::nullopt);
 }
 
 TEST(PairCost, EmptySpaceAgainstAnythingCostsNothing) {

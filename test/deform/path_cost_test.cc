@@ -259,9 +259,11 @@ PathCost ReferenceSweptOnce(const DeformationCostModel& model, const std::vector
     model.VisitPointCells(poses[k], [&](int i, bool in, std::int64_t linear) {
       if (!in && model.params().out_of_bounds == OutOfBoundsPolicy::kInfeasible) feasible = false;
       const bool gone = in && std::binary_search(removed.begin(), removed.end(), linear);
-      DeformationVoxel e = in ? model.environment()[linear] : model.out_of_bounds_voxel();
-      if (gone) e = e.is_rigid() ? DeformationVoxel::Rigid(0.0f) : DeformationVoxel::Empty();
-      const std::optional<double> c = PairCost(e, model.body().material(i));
+      const DeformationVoxel e = in ? model.environment()[linear] : model.out_of_bounds_voxel();
+      // A removed cell costs nothing more; a removed rigid cell still blocks rigid points.
+      const DeformationVoxel& r = model.body().material(i);
+      const std::optional<double> c =
+          !gone ? PairCost(e, r) : (e.is_rigid() && r.is_rigid() ? std::nullopt : std::optional<double>(0.0));
       if (!c) feasible = false;
       else cost += *c;
       if (in && !gone && e.is_material() && model.body().material(i).is_material()) touched.push_back(linear);

@@ -155,7 +155,7 @@ TEST(PointBody, FromGrid) {
   grid::VoxelGrid<DeformationVoxel> g(grid::GridGeometry(X_BG, 0.1, grid::GridIndex(3, 3, 1)), DeformationVoxel::Empty());
   g.mutable_at(grid::GridIndex(1, 1, 0)) = kCore;
   g.mutable_at(grid::GridIndex(2, 0, 0)) = kShell;
-  g.mutable_at(grid::GridIndex(0, 2, 0)) = {0.3f, 0.0f, 5};  // not material: S 0 and D > 0
+  g.mutable_at(grid::GridIndex(0, 2, 0)) = {1.0f, 0.0f, 5};  // empty space (D 1, S 0): no point
   const PointBody body = PointBody::FromGrid(g);
   ASSERT_EQ(body.size(), 2);
   EXPECT_TRUE(MatrixNear(body.point(0), Eigen::Vector3d(0.1, -0.1, 0.0), 1e-7));  // cell (2,0,0) first
@@ -165,7 +165,7 @@ TEST(PointBody, FromGrid) {
   EXPECT_NEAR(body.radius(), std::sqrt(0.02), 1e-7);
   const PointBody all = PointBody::FromGrid(g, true);
   EXPECT_EQ(all.size(), 9);
-  EXPECT_EQ(all.material(6), (DeformationVoxel{0.3f, 0.0f, 5}));
+  EXPECT_EQ(all.material(6), (DeformationVoxel{1.0f, 0.0f, 5}));
   grid::VoxelGrid<DeformationVoxel> empty(g.geometry(), DeformationVoxel::Empty());
   PLIANT_EXPECT_INVALID_ARGUMENT(PointBody::FromGrid(empty), "the body grid has no material cells");
 }

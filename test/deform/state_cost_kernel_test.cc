@@ -6,6 +6,8 @@
 /// (with a message) only on CPUs without AVX2; the 4-lane path runs everywhere with GCC/Clang.
 #include <pliant/deform/internal/state_cost_kernel.h>
 
+#include <sys/mman.h>
+
 #include <cfloat>
 #include <cmath>
 #include <memory>
@@ -208,6 +210,65 @@ TEST(StateCostKernel, Avx2PathMatchesScalarReference) {
                    model.body().size(), s.name + " state " + std::to_string(k));
     }
   }
+}
+
+// Past kMaxAvx2Cells the AVX2 gather's 32-bit word offsets (3·linear) would overflow; such grids
+// take the 4-lane path. A 1024 × 1024 × 700 grid (734 M cells, 8.8 GB) is mapped without
+// reserving memory (untouched pages read as zeros, i.e. rigid D 0 S 0, and cost nothing), a few
+// cells past the limit are written, and every path must read them where the scalar path does.
+TEST(StateCostKernel, GridsPastTheAvx2IndexLimitGiveTheScalarResult) {
+  const grid::GridIndex dims(1024, 1024, 700);
+  const std::int64_t cells = std::int64_t{dims.x()} * dims.y() * dims.z();
+  ASSERT_GT(cells, internal::kMaxAvx2Cells);
+  const std::size_t bytes = static_cast<std::size_t>(cells) * sizeof(DeformationVoxel);
+  void* memory = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+  if (memory == MAP_FAILED) GTEST_SKIP() << "cannot map " << bytes << " bytes of address space";
+  auto* env = static_cast<DeformationVoxel*>(memory);
+  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), 0.01, dims);
+  // Eight body points in cells past the limit (z = 690..697), in soft material except one empty.
+  std::vector<float> x, y, z, d, s;
+  for (int k = 0; k < 8; ++k) {
+    const grid::GridIndex c(1000 - k, 1000, 690 + k);
+    ASSERT_GT(g.LinearIndex(c), internal::kMaxAvx2Cells);
+    env[g.LinearIndex(c)] = k == 3 ? DeformationVoxel::Empty() : DeformationVoxel{0.5f, 1.0f + k, 1};
+    const Eigen::Vector3d p = g.CellCenter(c);
+    x.push_back(static_cast<float>(p.x()));
+    y.push_back(static_cast<float>(p.y()));
+    z.push_back(static_cast<float>(p.z()));
+    d.push_back(0.0f);  // a rigid body: each point pays its cell's S
+    s.push_back(1.0f);
+  }
+  const internal::StateKernelInput in{internal::CellTransform(g, Eigen::Isometry3d::Identity()),
+                                      env, x.data(), y.data(), z.data(), d.data(), s.data(), 8,
+                                      DeformationVoxel::Empty(), false};
+  double expected = 0.0;
+  for (int k = 0; k < 8; ++k) expected += k == 3 ? 0.0 : 1.0 + k;
+  for (const StateKernelPath path : {StateKernelPath::kScalar, StateKernelPath::kLanes4, StateKernelPath::kAvx2}) {
+    if (!internal::StateKernelPathAvailable(path)) continue;
+    internal::StateKernelSums sums;
+    internal::RunStateKernel(path, in, &sums);
+    EXPECT_EQ(sums.infeasible, 0) << static_cast<int>(path);
+    EXPECT_DOUBLE_EQ(sums.sum, expected) << static_cast<int>(path);
+  }
+  ::munmap(memory, bytes);
+}
+
+// Float lanes can sum huge finite pair costs to infinity while the scalar path's double sum stays
+// finite: a total past the float range is infeasible on every path (it used to be "feasible"
+// with an infinite cost on the SIMD paths and a finite one on the scalar path).
+TEST(StateCostKernel, ANonFiniteTotalIsInfeasibleOnEveryPath) {
+  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), 0.1, grid::GridIndex(4, 4, 4));
+  auto env = std::make_shared<Grid>(g, DeformationVoxel{0.5f, FLT_MAX, 1});  // every cell: S = the largest float
+  std::vector<DeformationVoxel> materials(16, DeformationVoxel::Rigid(1.0f));
+  std::vector<Eigen::Vector3d> points;
+  for (int k = 0; k < 16; ++k) points.push_back(g.CellCenter(grid::GridIndex(k % 4, k / 4, 1)));
+  const DeformationCostModel model(env, std::make_shared<PointBody>(points, materials));
+  for (const StateKernelPath path : {StateKernelPath::kScalar, StateKernelPath::kLanes4, StateKernelPath::kAvx2}) {
+    if (!internal::StateKernelPathAvailable(path)) continue;
+    const StateCost c = internal::EvaluateStateKernel(model, Eigen::Isometry3d::Identity(), path);
+    EXPECT_FALSE(c.feasible) << static_cast<int>(path) << ": cost " << c.cost;
+  }
+  EXPECT_FALSE(model.EvaluateState(Eigen::Isometry3d::Identity()).feasible);
 }
 
 }  // namespace

@@ -33,9 +33,10 @@ struct DeformationVoxel {
   }
   /// True for D 0.
   bool is_rigid() const { return deformability == 0.0f; }
-  /// True for material that occupies its cell: rigid, or sensitive (S > 0). Used for the SDF,
-  /// contacts and connected components.
-  bool is_material() const { return deformability == 0.0f || sensitivity > 0.0f; }
+  /// True for anything but empty space (D 1, S 0): the cells Eq. 3.1 can charge or refuse.
+  /// Used for the SDF (so the broad phase never skips a cell that costs), contacts and
+  /// connected components.
+  bool is_material() const { return !(deformability == 1.0f && sensitivity == 0.0f); }
 
   friend bool operator==(const DeformationVoxel& a, const DeformationVoxel& b) {
     return a.deformability == b.deformability && a.sensitivity == b.sensitivity && a.object_id == b.object_id;

@@ -5,8 +5,12 @@
 /// Phillips-Grafflin 2017 (WPI PhD thesis), Eq. 3.1; ICRA 2014 "Toward Efficient Deformable
 /// Planning". For environment voxel e and body point r:
 ///   - D_e = D_r = 0 (rigid against rigid): infeasible — tested first;
-///   - else S_e = 0 or S_r = 0: cost 0;
-///   - else cost = D_e/(D_e+D_r)·S_e + D_r/(D_e+D_r)·S_r (the softer side takes the larger share).
+///   - else e or r is empty space (D = 1, S = 0): cost 0;
+///   - else cost = D_e/(D_e+D_r)·S_e + D_r/(D_e+D_r)·S_r (the softer side takes the larger share),
+///     as the thesis writes it: only the side being deformed contributes, so a rigid robot with
+///     S_r = 0 pushing into tissue pays S_e, and a soft robot against a rigid S_e = 0 wall pays
+///     its own S_r. (The original code's "zero if either S is 0" made both free; its robot
+///     grids marked empty corner voxels with S = 0. docs/decisions.md.)
 /// A term whose weight D/(D_e+D_r) is 0 contributes 0 even when its S is +inf (a rigid voxel
 /// never deforms, whatever its sensitivity). An infinite total is infeasible too.
 #pragma once
@@ -34,7 +38,7 @@ PLIANT_ALWAYS_INLINE void PairCostKernel(const F& de, const F& se, const F& dr, 
   const F sum = rigid ? F{} + 1.0f : de + dr;
   const F te = de > 0.0f ? de / sum * se : F{};
   const F tr = dr > 0.0f ? dr / sum * sr : F{};
-  const F c = ((se == 0.0f) | (sr == 0.0f)) ? F{} : te + tr;
+  const F c = (((de == 1.0f) & (se == 0.0f)) | ((dr == 1.0f) & (sr == 0.0f))) ? F{} : te + tr;
   const auto bad = rigid | (c == std::numeric_limits<float>::infinity());
   *cost = bad ? F{} : c;
   *infeasible = bad;

@@ -42,6 +42,10 @@ enum class StateKernelPath {
 bool StateKernelPathAvailable(StateKernelPath path);
 
 /// What one state-cost evaluation reads.
+/// Largest grid the AVX2 path indexes (its gather offsets 3·linear 32-bit words in an int32);
+/// RunStateKernel sends larger grids to the 4-lane path.
+inline constexpr std::int64_t kMaxAvx2Cells = std::int64_t{0x7FFFFFFF} / 3;
+
 struct StateKernelInput {
   CellTransform cells;
   const DeformationVoxel* env;
