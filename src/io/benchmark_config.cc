@@ -126,6 +126,9 @@ std::vector<BenchmarkPlanner> ReadPlannerSections(const IniFile& ini, const std:
   const auto add = [&](const IniEntry& e, const std::string& planner) -> BenchmarkPlanner& {
     if (!known.empty() && std::find(known.begin(), known.end(), planner) == known.end())
       e.Fail("unknown planner '" + planner + "' (known: " + Join(known) + ")");
+    if (planners.size() >= static_cast<std::size_t>(kMaxPlannerConfigs))
+      e.Fail("more than " + std::to_string(kMaxPlannerConfigs) +
+             " planner configs (each builds its problem before the first run)");
     BenchmarkPlanner p;
     p.planner = planner;
     p.file = e.file;

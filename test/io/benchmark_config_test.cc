@@ -276,6 +276,15 @@ TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
   }
 }
 
+TEST(BenchmarkConfigErrors, TooManyPlannerConfigs) {
+  std::string planners;
+  for (int k = 0; k <= kMaxPlannerConfigs; ++k) planners += "trrt =\n";
+  std::string text = Config();
+  text += planners;
+  const std::string m = ErrorOf([&] { Parse(text); });
+  EXPECT_NE(m.find("more than 1000 planner configs"), std::string::npos) << m;
+}
+
 TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {
   std::string text = Config();
   text.erase(text.find("[planner]"));

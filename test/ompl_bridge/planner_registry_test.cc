@@ -92,7 +92,8 @@ TEST_F(PlannerRegistryTest, BadValueNamesPlannerKeyAndValue) {
 TEST_F(PlannerRegistryTest, ValuesBelowOmplsSuggestedRangeAreRejected) {
   // OMPL's setters take a negative range or goal bias silently (as "auto" or as is).
   const std::pair<const char*, const char*> bad[] = {{"rrtstar", "range"}, {"rrt", "goal_bias"}, {"trrt", "range"}};
-  for (const auto& [planner, param] : bad) {
+  for (const auto& entry : bad) {
+    const std::string planner = entry.first, param = entry.second;  // (a lambda cannot capture a binding in C++17)
     const std::string m = MessageOf([&] { registry_.Allocate(planner, p_->si, {{param, "-1"}}); });
     EXPECT_NE(m.find("'" + std::string(planner) + "' parameter '" + param + "': invalid value '-1' (must be >= 0)"),
               std::string::npos)

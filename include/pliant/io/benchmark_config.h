@@ -28,6 +28,9 @@ enum class SavePaths {
 /// Largest `run_count` (and `pliant bench --runs`): every run is planned before the first starts,
 /// so a mistyped 1000000000 would otherwise exhaust memory rather than fail.
 inline constexpr int kMaxRunCount = 1000000;
+/// Largest number of planner configs in `[planner]`: each builds its problem (scene, cost model,
+/// SpaceInformation) in the parent before the first run.
+inline constexpr int kMaxPlannerConfigs = 1000;
 
 /// The `[benchmark]` section: OMPL.app's keys and pliant's `pliant.*` keys.
 struct BenchmarkSettings {
