@@ -151,6 +151,8 @@ GradientTrrtPlanner::GradientTrrtPlanner(const ob::SpaceInformationPtr& si, Stat
   declareParam<double>("gradient_step", this, &P::setGradientStep, &P::getGradientStep, "0.:.001:0.1");
   declareParam<bool>("reconnect_after_push", this, &P::setReconnectAfterPush, &P::getReconnectAfterPush, "0,1");
   declareParam<bool>("push_goal_extensions", this, &P::setPushGoalExtensions, &P::getPushGoalExtensions, "0,1");
+  declareParam<std::string>("push", this, &P::setPush, &P::getPush, "rejected,every");
+  declareParam<int>("max_failures", this, &P::setMaxFailures, &P::getMaxFailures, "0:1:100");
   addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(stats().iterations); });
   addPlannerProgressProperty("nodes INTEGER", [this] {
     const std::lock_guard<std::mutex> lock(stats_mutex_);
@@ -160,6 +162,16 @@ GradientTrrtPlanner::GradientTrrtPlanner(const ob::SpaceInformationPtr& si, Stat
 }
 
 GradientTrrtPlanner::~GradientTrrtPlanner() = default;
+
+void GradientTrrtPlanner::setPush(const std::string& push) {
+  PLIANT_THROW_UNLESS(push == "rejected" || push == "every",
+                      "GradientTrrtPlanner: push must be 'rejected' or 'every', got '" << push << "'");
+  Update([&](Params& p) { p.push = push == "rejected" ? planning::GradientPush::kRejected : planning::GradientPush::kEvery; });
+}
+
+std::string GradientTrrtPlanner::getPush() const {
+  return core_params().push == planning::GradientPush::kRejected ? "rejected" : "every";
+}
 
 ob::PlannerPtr GradientTrrtPlanner::Allocate(const ob::SpaceInformationPtr& si) {
   PLIANT_THROW_UNLESS(si != nullptr, "GradientTrrtPlanner: space information is null");

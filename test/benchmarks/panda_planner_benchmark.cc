@@ -80,8 +80,9 @@ int main(int argc, char** argv) {
     for (const std::string& name : planners) {
       og::SimpleSetup& setup = *problem.setup;
       setup.clear();
-      setup.setPlanner(ompl_bridge::PlannerRegistry::Default().Allocate(name, setup.getSpaceInformation(),
-                                                                        {{"goal_bias", goal_bias}}));
+      std::map<std::string, std::string> params = {{"goal_bias", goal_bias}};
+      if (name == "gradienttrrt") params["push"] = "every";  // the variant docs/benchmarks.md's figures used
+      setup.setPlanner(ompl_bridge::PlannerRegistry::Default().Allocate(name, setup.getSpaceInformation(), params));
       const ob::PlannerStatus status = setup.solve(time_limit);
       Runs& r = results[name];
       r.seconds.push_back(setup.getLastPlanComputationTime());

@@ -219,7 +219,7 @@ TEST_F(PliantBench, RobotScenarioRunsWithItsPlannerContext) {
                          << "pliant.scenario = " << PLIANT_TEST_FIXTURE_DIR << "/scenarios/folding_arm.cfg\n"
                          << "time_limit = 10\nmem_limit = 4096\nrun_count = 2\npliant.seed = 3\n"
                          << "[planner]\nrrtconnect =\nproblem.longest_valid_segment_fraction = 0.002\n"
-                         << "rrtstar =\n";
+                         << "rrtconnect =\nrrtconnect.name = RRTConnect_default\n";
   const fs::path log = dir_ / "arm.log";
   const Outcome bench = Bench("--time 1 --out " + log.string());
   ASSERT_EQ(bench.exit_code, 0) << bench.out;
@@ -232,12 +232,13 @@ TEST_F(PliantBench, RobotScenarioRunsWithItsPlannerContext) {
             "SELECT plannerConfigs.name, solved, correct_solution, deformation_cost >= 0, solution_length > 0 "
             "FROM runs JOIN plannerConfigs ON plannerConfigs.id = runs.plannerid ORDER BY runs.id");
   EXPECT_EQ(runs, (std::vector<std::string>{"geometric_RRTConnect|1|1|1|1", "geometric_RRTConnect|1|1|1|1",
-                                            "geometric_RRTstar|1|1|1|1", "geometric_RRTstar|1|1|1|1"}));
+                                            "geometric_RRTConnect_default|1|1|1|1",
+                                            "geometric_RRTConnect_default|1|1|1|1"}));
   const std::vector<std::string> settings =
       Query(db,
             "SELECT settings LIKE '%longest_valid_segment_fraction = 0.002%', "
             "settings LIKE '%objective.variant = per_state%' FROM plannerConfigs ORDER BY id");
-  EXPECT_EQ(settings, (std::vector<std::string>{"1|1", "0|1"}));
+  EXPECT_EQ(settings, (std::vector<std::string>{"1|1", "0|1"}));  // the context key reached its own config only
 }
 
 }  // namespace

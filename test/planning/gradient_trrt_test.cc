@@ -71,8 +71,11 @@ struct BumpSpace {
   }
 };
 
+// The push-every variant: the tests below exercise its descent machinery; the thesis' variant
+// (the default) has its own test.
 GradientTrrtParams TestParams() {
   GradientTrrtParams p;
+  p.push = GradientPush::kEvery;
   p.range = 0.05;
   p.expansion.frontier_threshold = 0.01;
   p.gradient_steps = 10;
@@ -150,6 +153,29 @@ TEST(GradientTrrtTest, SolvesAroundTheBumpAndCountsPushes) {
                 s.rejected_by_transition_test + s.rejected_invalid_after_push,
             s.iterations);
   // Every tree node's payload is its state cost.
+  for (const auto& node : planner.tree().nodes()) EXPECT_EQ(node.payload, planner.space().StateCost(node.state));
+}
+
+// The thesis' GradienT-RRT (the default): only extensions the transition test refuses are
+// pushed, and they enter the tree once cheaper; every iteration ends in one counted outcome.
+TEST(GradientTrrtTest, ThesisVariantPushesRefusedExtensionsAndAddsThemWhenCheaper) {
+  GradientTrrtParams p = TestParams();
+  p.push = GradientPush::kRejected;
+  EXPECT_EQ(GradientTrrtParams{}.push, GradientPush::kRejected);
+  GradientTrrt<BumpSpace> planner(BumpSpace{}, p);
+  ASSERT_TRUE(planner.AddStart(Eigen::Vector2d(0.1, 0.5)));
+  core::Rng rng(7);
+  const GradientTrrtResult<Eigen::Vector2d> result = planner.Grow(After(50000), rng);
+  ASSERT_TRUE(result.solved);
+  for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
+    EXPECT_TRUE(planner.space().CheckMotion(result.path[i], result.path[i + 1])) << i;
+  const GradientTrrtStats& s = result.stats;
+  EXPECT_GT(s.gradient_pushes, 0);
+  EXPECT_GT(s.added_after_push, 0);
+  EXPECT_LE(s.added_after_push, s.gradient_pushes);
+  EXPECT_EQ(static_cast<long long>(result.nodes) - 1 + s.rejected_by_motion_check + s.rejected_by_expansion_control +
+                s.rejected_by_transition_test + s.rejected_invalid_after_push,
+            s.iterations);
   for (const auto& node : planner.tree().nodes()) EXPECT_EQ(node.payload, planner.space().StateCost(node.state));
 }
 

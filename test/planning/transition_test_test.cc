@@ -62,6 +62,30 @@ TEST(TransitionTestTest, HeatsOnFailureByExpOfTheFactor) {
   EXPECT_EQ(edge.temperature(), 1.0);
 }
 
+// nFail_max (the thesis' Table 3.1 setting): heat only after that many consecutive failures; a
+// success resets the count.
+TEST(TransitionTestTest, MaxFailuresHeatsOnlyAfterThatManyConsecutiveFailures) {
+  TransitionTestParams p;
+  p.init_temperature = 1.0;
+  p.temp_change_factor = 0.25;
+  p.max_failures = 3;
+  TransitionTest test(p);
+  EXPECT_FALSE(test.Accept(1.0, 0.0, 10.0));
+  EXPECT_FALSE(test.Accept(1.0, 0.0, 10.0));
+  EXPECT_EQ(test.temperature(), 1.0);
+  EXPECT_FALSE(test.Accept(1.0, 0.0, 10.0));  // the third: heated once
+  EXPECT_DOUBLE_EQ(test.temperature(), std::exp(0.25));
+  EXPECT_FALSE(test.Accept(10.0, 0.0, 10.0));
+  EXPECT_TRUE(test.Accept(1e-5, 0.0, 10.0));   // a success resets the count
+  EXPECT_FALSE(test.Accept(10.0, 0.0, 10.0));
+  EXPECT_FALSE(test.Accept(10.0, 0.0, 10.0));
+  EXPECT_DOUBLE_EQ(test.temperature(), std::exp(0.25));
+  EXPECT_FALSE(test.Accept(10.0, 0.0, 10.0));
+  EXPECT_DOUBLE_EQ(test.temperature(), std::exp(0.5));
+  p.max_failures = -1;
+  PLIANT_EXPECT_INVALID_ARGUMENT(TransitionTest{p}, "max_failures must be >= 0, got -1");
+}
+
 TEST(TransitionTestTest, CostThresholdRejectsWithoutChangingTheTemperature) {
   TransitionTestParams p;
   p.cost_threshold = 2.0;

@@ -7,6 +7,7 @@
 
 #include <limits>
 #include <memory>
+#include <string>
 #include <mutex>
 #include <optional>
 
@@ -106,6 +107,12 @@ class GradientTrrtPlanner final : public ompl::base::Planner {
   void setReconnectAfterPush(bool reconnect) { Update([&](Params& p) { p.reconnect_after_push = reconnect; }); }
   /// Whether extensions toward goal samples are pushed too.
   void setPushGoalExtensions(bool push) { Update([&](Params& p) { p.push_goal_extensions = push; }); }
+  /// Which extensions are pushed: "rejected" (the thesis: those the transition test refuses;
+  /// the default) or "every" (ours: every extension that pays, before the checks).
+  /// @throws std::invalid_argument for any other value.
+  void setPush(const std::string& push);
+  /// nFail_max of the transition test (>= 0; 0 = heat after every failure, OMPL's rule).
+  void setMaxFailures(int failures) { Update([&](Params& p) { p.transition.max_failures = failures; }); }
 
   double getRange() const { return core_params().range; }                                    ///< See setRange.
   double getGoalBias() const { return core_params().goal_bias; }                             ///< See setGoalBias.
@@ -118,6 +125,8 @@ class GradientTrrtPlanner final : public ompl::base::Planner {
   double getGradientStep() const { return core_params().gradient_step; }                     ///< See setGradientStep.
   bool getReconnectAfterPush() const { return core_params().reconnect_after_push; }          ///< See setReconnectAfterPush.
   bool getPushGoalExtensions() const { return core_params().push_goal_extensions; }          ///< See setPushGoalExtensions.
+  std::string getPush() const;                                                               ///< See setPush.
+  int getMaxFailures() const { return core_params().transition.max_failures; }               ///< See setMaxFailures.
 
   /// Core parameters: resolved by setup(), or as requested before it.
   const planning::GradientTrrtParams& core_params() const { return resolved_ ? *resolved_ : requested_; }

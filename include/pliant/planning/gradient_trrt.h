@@ -14,10 +14,17 @@
 ///     else a uniform sample;
 ///  2. nearest tree node q_near (RrtTree, any NearestNeighborIndex);
 ///  3. steer: q_new = Interpolate(q_near, sample, range / d) when d > range;
-///  4. [ours] if c(q_new) > 0 or q_new is invalid (c = +inf) and gradient_steps > 0: Descend()
-///     (below); a state still invalid after the push is dropped; a state that moved is
-///     reconnected to its own nearest node when reconnect_after_push is set (the push may
-///     carry it closer to another branch, and a shorter motion is cheaper to check).
+///  4. the push, by `push` (GradientPush):
+///     - kRejected (the default, the thesis' reading of §3.2.4): nothing here; an extension that
+///       passes steps 5–6 but that the transition test (7) refuses, and that pays (c > 0), is
+///       pushed down the gradient (Descend(), below) and added if its cost dropped and the
+///       motion to it is valid — without a second transition test;
+///     - kEvery ([ours], the variant of earlier versions): if c(q_new) > 0 or q_new is invalid
+///       (c = +inf) and gradient_steps > 0, Descend() before the checks; a state still invalid
+///       after the push is dropped.
+///     Either way a state that moved is reconnected to its own nearest node when
+///     reconnect_after_push is set (the push may carry it closer to another branch, and a
+///     shorter motion is cheaper to check).
 ///     [ours] An extension toward a goal sample is not pushed unless push_goal_extensions is
 ///     set: it is T-RRT's greedy step along the line to the goal, which has to cross whatever
 ///     material lies on it, and the push (mostly back out of that material) would only move it
@@ -80,6 +87,12 @@
 namespace pliant::planning {
 
 /// Parameters of GradientTrrt (T-RRT's as in og::TRRT, plus the descent).
+/// Which extensions GradienT-RRT pushes down the cost gradient (see the file comment).
+enum class GradientPush {
+  kRejected,  ///< Those the transition test refuses (the thesis, §3.2.4). The default.
+  kEvery,     ///< Every extension that pays, before any check ([ours]).
+};
+
 struct GradientTrrtParams {
   /// Largest steering distance (> 0, finite; og::TRRT's `range`).
   double range = 0.1;
@@ -97,6 +110,8 @@ struct GradientTrrtParams {
   bool reconnect_after_push = true;
   /// Also push the extensions toward goal samples (see the file comment; default off).
   bool push_goal_extensions = false;
+  /// Which extensions are pushed.
+  GradientPush push = GradientPush::kRejected;
 };
 
 /// @throws std::invalid_argument naming the first bad field and its value.
@@ -123,6 +138,7 @@ struct GradientTrrtStats {
   long long rejected_by_motion_check = 0;        ///< Motions CheckMotion refused.
   long long rejected_by_expansion_control = 0;   ///< Refinement motions over the ratio.
   long long rejected_by_transition_test = 0;     ///< Motions the transition test refused.
+  long long added_after_push = 0;                ///< Refused extensions added once pushed (kRejected).
 };
 
 /// Outcome of GradientTrrt::Grow.
@@ -267,38 +283,58 @@ class GradientTrrt final {
     const double d = space_.Distance(near_state, *sample);
     State next = d > params_.range ? space_.Interpolate(near_state, *sample, params_.range / d) : *sample;
     double cost = space_.StateCost(next);
-    if (cost > 0.0 && params_.gradient_steps > 0 && (params_.push_goal_extensions || !goal_sample)) {
-      const bool was_invalid = std::isinf(cost);
-      ++stats_.gradient_pushes;
-      GradientDescent<State> pushed = Descend(std::move(next), cost);
-      stats_.descent_steps += pushed.steps_kept;
-      next = std::move(pushed.state);
-      cost = pushed.cost;
-      if (std::isinf(cost)) {
-        ++stats_.rejected_invalid_after_push;
-        return;
-      }
-      if (was_invalid) ++stats_.pushes_to_valid;
-      if (cost == 0.0) ++stats_.pushes_to_zero_cost;
-      if (params_.reconnect_after_push && pushed.steps_kept > 0) near = tree_.Nearest(next);
-    }
-    const State& parent = tree_.node(near).state;
-    if (!space_.CheckMotion(parent, next)) {
+    const bool pushable = cost > 0.0 && params_.gradient_steps > 0 && (params_.push_goal_extensions || !goal_sample);
+    if (pushable && params_.push == GradientPush::kEvery && !Push(&next, &cost, &near)) return;
+    if (!space_.CheckMotion(tree_.node(near).state, next)) {
       ++stats_.rejected_by_motion_check;
       return;
     }
-    if (!expansion_.Accept(space_.Distance(parent, next))) {
+    if (!expansion_.Accept(space_.Distance(tree_.node(near).state, next))) {
       ++stats_.rejected_by_expansion_control;
       return;
     }
-    if (!transition_.Accept(space_.MotionCost(parent, next), best_cost_, worst_cost_)) {
-      ++stats_.rejected_by_transition_test;
-      return;
+    if (!transition_.Accept(space_.MotionCost(tree_.node(near).state, next), best_cost_, worst_cost_)) {
+      // The thesis' GradienT-RRT: push the refused extension and keep it if it got cheaper.
+      // Each iteration ends in one counted outcome (a node or one rejection counter).
+      if (!pushable || params_.push != GradientPush::kRejected) {
+        ++stats_.rejected_by_transition_test;
+        return;
+      }
+      const double before = cost;
+      if (!Push(&next, &cost, &near)) return;  // counted as rejected_invalid_after_push
+      if (!(cost < before)) {
+        ++stats_.rejected_by_transition_test;
+        return;
+      }
+      if (!space_.CheckMotion(tree_.node(near).state, next)) {
+        ++stats_.rejected_by_motion_check;
+        return;
+      }
+      ++stats_.added_after_push;
     }
     const NodeIndex added = tree_.AddChild(near, std::move(next), cost);
     best_cost_ = std::min(best_cost_, cost);
     worst_cost_ = std::max(worst_cost_, cost);
     TrackGoal(added);
+  }
+
+  // Descends *state (of cost *cost) and, if it moved and reconnect_after_push is set, finds its
+  // own nearest node. Returns false (counted) if the state is still invalid after the push.
+  bool Push(State* state, double* cost, NodeIndex* near) {
+    const bool was_invalid = std::isinf(*cost);
+    ++stats_.gradient_pushes;
+    GradientDescent<State> pushed = Descend(std::move(*state), *cost);
+    stats_.descent_steps += pushed.steps_kept;
+    *state = std::move(pushed.state);
+    *cost = pushed.cost;
+    if (std::isinf(*cost)) {
+      ++stats_.rejected_invalid_after_push;
+      return false;
+    }
+    if (was_invalid) ++stats_.pushes_to_valid;
+    if (*cost == 0.0) ++stats_.pushes_to_zero_cost;
+    if (params_.reconnect_after_push && pushed.steps_kept > 0) *near = tree_.Nearest(*state);
+    return true;
   }
 
   void TrackGoal(NodeIndex i) {

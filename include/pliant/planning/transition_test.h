@@ -16,7 +16,10 @@
 ///
 /// where c is the motion cost (the uphill cost increment) and best/worst are the lowest and
 /// highest state costs in the tree. Unlike the TRO 2010 paper the test is deterministic
-/// (p > 0.5 ⇔ c < T·ln 2), has no nFail_max, no minimum temperature and no K normalisation.
+/// (p > 0.5 ⇔ c < T·ln 2), has no minimum temperature and no K normalisation, and OMPL heats
+/// after every failure. `max_failures` (the paper's nFail_max, which OMPL dropped) heats only
+/// after that many consecutive failures — the setting of the thesis' Table 3.1 (nFailMax 10, 20);
+/// 0 keeps OMPL's rule. Heating and cooling stay OMPL's (the paper's α = 2 is not restored).
 #pragma once
 
 #include <cmath>
@@ -35,6 +38,9 @@ struct TransitionTestParams {
   double temp_change_factor = 0.1;
   /// Motion costs not below this are rejected (not NaN; +inf = no threshold).
   double cost_threshold = std::numeric_limits<double>::infinity();
+  /// nFail_max: heat only after this many consecutive failed tests (>= 0; 0 = after every
+  /// failure, OMPL 1.5.2's rule).
+  int max_failures = 0;
 };
 
 /// @throws std::invalid_argument naming the first bad field and its value.
@@ -44,6 +50,7 @@ inline void Validate(const TransitionTestParams& p) {
   PLIANT_THROW_UNLESS(std::isfinite(p.temp_change_factor) && p.temp_change_factor >= 0.0,
                       "TransitionTestParams: temp_change_factor must be finite and >= 0, got " << p.temp_change_factor);
   PLIANT_THROW_UNLESS(!std::isnan(p.cost_threshold), "TransitionTestParams: cost_threshold must not be NaN");
+  PLIANT_THROW_UNLESS(p.max_failures >= 0, "TransitionTestParams: max_failures must be >= 0, got " << p.max_failures);
 }
 
 /// The T-RRT transition test; holds the temperature (see the file comment).
@@ -66,13 +73,20 @@ class TransitionTest final {
   /// [best_cost, worst_cost], and adapts the temperature.
   bool Accept(double motion_cost, double best_cost, double worst_cost) {
     if (!(motion_cost < params_.cost_threshold)) return false;
-    if (motion_cost < kAlwaysAccept) return true;
+    if (motion_cost < kAlwaysAccept) {
+      failures_ = 0;
+      return true;
+    }
     if (std::exp(-motion_cost / temperature_) > 0.5) {
       const double range = worst_cost - best_cost;
       if (std::abs(range) > kMinCostRange) temperature_ /= std::exp(motion_cost / (kCoolingRangeFraction * range));
+      failures_ = 0;
       return true;
     }
-    temperature_ *= heat_factor_;
+    if (params_.max_failures == 0 || ++failures_ >= params_.max_failures) {
+      temperature_ *= heat_factor_;
+      failures_ = 0;
+    }
     return false;
   }
 
@@ -80,6 +94,7 @@ class TransitionTest final {
   void Reset() {
     temperature_ = params_.init_temperature;
     heat_factor_ = std::exp(params_.temp_change_factor);
+    failures_ = 0;
   }
 
   /// Current temperature.
@@ -91,6 +106,7 @@ class TransitionTest final {
   TransitionTestParams params_;
   double temperature_ = 0.0;
   double heat_factor_ = 1.0;
+  int failures_ = 0;  // consecutive failed tests since the last heating or success
 };
 
 /// Parameters of MinExpansionControl (og::TRRT's names and defaults).
