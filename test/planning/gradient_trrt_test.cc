@@ -128,6 +128,20 @@ TEST(GradientTrrtTest, DescentLeavesAnInvalidRegion) {
   EXPECT_GT(out.state.x(), 0.55);
 }
 
+/// Every motion of the returned path is valid, the path is the tree's, each iteration ended in
+/// one counted outcome (a node or one rejection counter), and every node's payload is its cost.
+void ExpectValidPathAndTree(GradientTrrt<BumpSpace>& planner, const GradientTrrtResult<Eigen::Vector2d>& result) {
+  for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
+    EXPECT_TRUE(planner.space().CheckMotion(result.path[i], result.path[i + 1])) << i;
+  EXPECT_EQ(result.nodes, planner.tree().size());
+  EXPECT_EQ(result.path, planner.tree().StatesFromRoot(result.last_node));
+  const GradientTrrtStats& s = result.stats;
+  EXPECT_EQ(static_cast<long long>(result.nodes) - 1 + s.rejected_by_motion_check + s.rejected_by_expansion_control +
+                s.rejected_by_transition_test + s.rejected_invalid_after_push,
+            s.iterations);
+  for (const auto& node : planner.tree().nodes()) EXPECT_EQ(node.payload, planner.space().StateCost(node.state));
+}
+
 TEST(GradientTrrtTest, SolvesAroundTheBumpAndCountsPushes) {
   GradientTrrt<BumpSpace> planner(BumpSpace{}, TestParams());
   const Eigen::Vector2d start(0.1, 0.5);
@@ -140,20 +154,12 @@ TEST(GradientTrrtTest, SolvesAroundTheBumpAndCountsPushes) {
   EXPECT_EQ(result.path.front(), start);
   EXPECT_LE((result.path.back() - planner.space().goal).norm(), 0.05);
   EXPECT_LE(result.goal_distance, 0.05);
-  for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
-    EXPECT_TRUE(planner.space().CheckMotion(result.path[i], result.path[i + 1])) << i;
-  EXPECT_EQ(result.nodes, planner.tree().size());
-  EXPECT_EQ(result.path, planner.tree().StatesFromRoot(result.last_node));
+  ExpectValidPathAndTree(planner, result);
   const GradientTrrtStats& s = result.stats;
   EXPECT_GT(s.iterations, 0);
   EXPECT_GT(s.gradient_pushes, 0);
   EXPECT_GT(s.pushes_to_zero_cost, 0);
   EXPECT_LE(s.pushes_to_zero_cost, s.gradient_pushes);
-  EXPECT_EQ(static_cast<long long>(result.nodes) - 1 + s.rejected_by_motion_check + s.rejected_by_expansion_control +
-                s.rejected_by_transition_test + s.rejected_invalid_after_push,
-            s.iterations);
-  // Every tree node's payload is its state cost.
-  for (const auto& node : planner.tree().nodes()) EXPECT_EQ(node.payload, planner.space().StateCost(node.state));
 }
 
 // The thesis' GradienT-RRT (the default): only extensions the transition test refuses are
@@ -167,16 +173,11 @@ TEST(GradientTrrtTest, ThesisVariantPushesRefusedExtensionsAndAddsThemWhenCheape
   core::Rng rng(7);
   const GradientTrrtResult<Eigen::Vector2d> result = planner.Grow(After(50000), rng);
   ASSERT_TRUE(result.solved);
-  for (std::size_t i = 0; i + 1 < result.path.size(); ++i)
-    EXPECT_TRUE(planner.space().CheckMotion(result.path[i], result.path[i + 1])) << i;
+  ExpectValidPathAndTree(planner, result);
   const GradientTrrtStats& s = result.stats;
   EXPECT_GT(s.gradient_pushes, 0);
   EXPECT_GT(s.added_after_push, 0);
   EXPECT_LE(s.added_after_push, s.gradient_pushes);
-  EXPECT_EQ(static_cast<long long>(result.nodes) - 1 + s.rejected_by_motion_check + s.rejected_by_expansion_control +
-                s.rejected_by_transition_test + s.rejected_invalid_after_push,
-            s.iterations);
-  for (const auto& node : planner.tree().nodes()) EXPECT_EQ(node.payload, planner.space().StateCost(node.state));
 }
 
 TEST(GradientTrrtTest, IsDeterministicForASeed) {
