@@ -177,12 +177,15 @@ double BruteForceObjective(const DeformationAStar& astar, const LatticeState& st
   const bool se2 = astar.params().lattice == LatticeKind::kSE2;
   const int k_max = astar.max_yaw_index();
   const grid::GridGeometry& g = astar.model().environment().geometry();
-  const auto cost = [&](const LatticeState& s) -> std::optional<double> {
-    const deform::StateCost c = astar.model().EvaluateState(astar.Pose(s));
-    return c.feasible ? std::optional<double>(c.cost) : std::nullopt;
-  };
   const auto key = [](const LatticeState& s) {
     return std::make_tuple(s.cell.x(), s.cell.y(), s.cell.z(), s.yaw_index);
+  };
+  std::map<std::tuple<int, int, int, int>, std::optional<double>> state_costs;  // each state evaluated once
+  const auto cost = [&](const LatticeState& s) -> std::optional<double> {
+    const auto it = state_costs.find(key(s));
+    if (it != state_costs.end()) return it->second;
+    const deform::StateCost c = astar.model().EvaluateState(astar.Pose(s));
+    return state_costs[key(s)] = c.feasible ? std::optional<double>(c.cost) : std::nullopt;
   };
   std::map<std::tuple<int, int, int, int>, double> dist;
   using Item = std::pair<double, std::tuple<int, int, int, int>>;
@@ -245,6 +248,22 @@ TEST(DeformationAStarTest, ExactOptimumOfTheWeightedObjectiveOnRandomGrids) {
     }
   }
   EXPECT_GE(solved, 20);
+}
+
+// The thesis' triple wall in full (30 × 66 × 30 lattice, 26 neighbours): the A* reaches the
+// optimum an independent Dijkstra over every lattice state finds, across the Pareto sweep.
+TEST(DeformationAStarTest, TripleWallOptimumMatchesAnIndependentDijkstra) {
+  const auto model = Model(test::TripleWall(1));
+  for (double p : {0.0, 0.05, 0.5, 0.9}) {
+    DeformationAStarParams params;
+    params.pareto_weight = p;
+    const DeformationAStar astar(model, params);
+    const DeformationAStarResult r = astar.Plan(kStart, kGoal);
+    ASSERT_TRUE(r.solved()) << "p " << p;
+    const double expected = BruteForceObjective(astar, kStart, kGoal);
+    ASSERT_GE(expected, 0.0) << "p " << p;
+    EXPECT_NEAR(r.objective, expected, 1e-9 * (1.0 + expected)) << "p " << p;
+  }
 }
 
 TEST(DeformationAStarTest, SE2LatticeTurnsWithinTheYawLimit) {
