@@ -4,6 +4,7 @@
 /// three-path experiment (research notes §1.9), noise floor, least squares, bad inputs.
 #include <pliant/deform/calibration.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -46,6 +47,30 @@ TEST(CalibrationTest, RecoversAKnownScaleExactly) {
   ASSERT_TRUE(a.relative_error.has_value());
   EXPECT_EQ(*a.relative_error, 0.0);
   EXPECT_EQ(*a.least_squares_relative_error, 0.0);
+}
+
+// The thesis' own figures (§3.3.5): computed costs 581 and 1240 against measured deformations
+// 23 000 and 51 000 on its moderate and highest paths. One factor (the mean of the two paths'
+// ratios, 39.59 and 41.13) calibrates both totals within 2 %.
+TEST(CalibrationTest, ReproducesTheThesisFactorFromItsFigures) {
+  std::vector<CalibrationSample> samples;
+  // Each path spread over 4 states with the path's own ratio (the per-state split does not
+  // change a path's mean ratio when the ratio is constant along it).
+  AddPath(&samples, "moderate", {100.0, 200.0, 181.0, 100.0}, 23000.0 / 581.0, 1);
+  AddPath(&samples, "highest", {400.0, 300.0, 340.0, 200.0}, 51000.0 / 1240.0, 1);
+  const CalibrationResult r = Calibrate(samples, {});
+  const double expected = 0.5 * (23000.0 / 581.0 + 51000.0 / 1240.0);  // 40.358
+  EXPECT_NEAR(r.factor, expected, 1e-9);
+  ASSERT_EQ(r.paths.size(), 2u);
+  EXPECT_NEAR(r.paths[0].computed_total, 581.0, 1e-9);
+  EXPECT_NEAR(r.paths[0].measured_total, 23000.0, 1e-6);
+  EXPECT_NEAR(r.paths[1].computed_total, 1240.0, 1e-9);
+  EXPECT_NEAR(r.paths[1].measured_total, 51000.0, 1e-6);
+  // f·581 = 23 448 (+1.9 %), f·1240 = 50 044 (−1.9 %).
+  EXPECT_NEAR(*r.paths[0].relative_error, expected * 581.0 / 23000.0 - 1.0, 1e-12);
+  EXPECT_NEAR(*r.paths[1].relative_error, expected * 1240.0 / 51000.0 - 1.0, 1e-12);
+  EXPECT_LT(std::abs(*r.paths[0].relative_error), 0.02);
+  EXPECT_LT(std::abs(*r.paths[1].relative_error), 0.02);
 }
 
 TEST(CalibrationTest, ThesisStructureExcludesTheDeformationFreePath) {
