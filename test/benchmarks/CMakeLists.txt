@@ -12,6 +12,16 @@ function(pliant_add_benchmark name source)
   pliant_set_warnings(${name})
 endfunction()
 
+# pliant_add_plain_benchmark(NAME source.cc [DEFINES def...]): a plain executable (its own main,
+# no Google Benchmark) on pliant::app, for whole-planner comparisons.
+function(pliant_add_plain_benchmark name source)
+  cmake_parse_arguments(ARG "" "" "DEFINES" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE pliant::app)
+  target_compile_definitions(${name} PRIVATE ${ARG_DEFINES})
+  pliant_set_warnings(${name})
+endfunction()
+
 pliant_add_benchmark(cost_kernel_benchmark cost_kernel_benchmark.cc)
 pliant_add_benchmark(fcl_comparison_benchmark fcl_comparison_benchmark.cc LIBS fcl octomap)
 pliant_add_benchmark(sdf_build_benchmark sdf_build_benchmark.cc)
@@ -55,25 +65,19 @@ endif()
 # Voxel checker vs exact FCL on the OMPL.app problems (solved rates side by side, FCL re-check of
 # the voxel checker's paths). A plain executable; meshes from PLIANT_SHARED_DATA_DIR.
 if(PLIANT_WITH_OMPL)
-  add_executable(omplapp_checker_benchmark omplapp_checker_benchmark.cc)
-  target_link_libraries(omplapp_checker_benchmark PRIVATE pliant::app)
-  target_compile_definitions(omplapp_checker_benchmark PRIVATE PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}")
-  pliant_set_warnings(omplapp_checker_benchmark)
+  pliant_add_plain_benchmark(omplapp_checker_benchmark omplapp_checker_benchmark.cc
+                             DEFINES PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}")
 endif()
 
 # checkMotion against each objective's motionCost on RRT*'s motions (docs/benchmarks.md).
 if(PLIANT_WITH_OMPL)
-  add_executable(motion_cost_benchmark motion_cost_benchmark.cc)
-  target_link_libraries(motion_cost_benchmark PRIVATE pliant::app)
-  target_compile_definitions(motion_cost_benchmark PRIVATE PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  pliant_set_warnings(motion_cost_benchmark)
+  pliant_add_plain_benchmark(motion_cost_benchmark motion_cost_benchmark.cc
+                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 
 # GradienT-RRT vs stock T-RRT on the Panda soft-reach scenario (shared data; docs/benchmarks.md).
 if(PLIANT_WITH_OMPL)
-  add_executable(panda_planner_benchmark panda_planner_benchmark.cc)
-  target_link_libraries(panda_planner_benchmark PRIVATE pliant::app)
-  target_compile_definitions(panda_planner_benchmark PRIVATE PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}"
-    PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  pliant_set_warnings(panda_planner_benchmark)
+  pliant_add_plain_benchmark(panda_planner_benchmark panda_planner_benchmark.cc
+                             DEFINES PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}"
+                                     PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()

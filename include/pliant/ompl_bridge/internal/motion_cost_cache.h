@@ -19,8 +19,9 @@
 
 namespace pliant::ompl_bridge::internal {
 
-/// Direct-mapped, thread-safe (one mutex; a lookup costs ~0.1 µs against the microseconds of a
-/// motion cost). Disabled (every call computes) for states whose serialization exceeds
+/// Direct-mapped, thread-safe (one mutex). A lookup — serializing both states, hashing, one lock
+/// — costs 0.27 µs on a hit and 0.4 µs on a miss in SE(3) (measured on this VM), against the
+/// microseconds to milliseconds of a deformation motion cost. Disabled (every call computes) for states whose serialization exceeds
 /// kMaxStateBytes.
 class MotionCostCache {
  public:
