@@ -235,6 +235,7 @@ io::BenchmarkRun ToRun(const ChildOutcome& child, std::uint32_t seed, int run_in
     real(s, "difference", "solution difference REAL");
     real(s, "deformation_cost", "deformation cost REAL");
     real(s, "deformation_cost_per_state", "deformation cost per state REAL");
+    real(s, "integral_cost", "integral cost REAL");
     real(s, "best_cost", "best cost REAL");
     if (path != nullptr && s.contains("path")) *path = s["path"].get<std::string>();
   }

@@ -65,6 +65,7 @@ nlohmann::json ToJson(const ompl_bridge::PathReport& report, bool solved) {
   j["deformation_cost_per_state"] = value(report.deformation_cost_per_state);
   j["max_state_cost"] = value(report.max_state_cost);
   j["path_state_cost"] = value(report.path_state_cost);
+  j["integral_cost"] = value(report.integral_cost);
   j["path_feasible"] = value(report.feasible);
   return j;
 }

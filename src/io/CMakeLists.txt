@@ -3,6 +3,8 @@ add_library(pliant_io
   atomic_file.cc
   benchmark_log.cc
   calibration_samples.cc
+  csv_table.cc
+  velocity_samples.cc
   ini_file.cc
   input_file.cc
   scenario.cc

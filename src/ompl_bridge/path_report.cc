@@ -4,6 +4,7 @@
 #include <pliant/ompl_bridge/path_report.h>
 
 #include <algorithm>
+#include <limits>
 
 #include <pliant/ompl_bridge/motion_sampler.h>
 
@@ -20,6 +21,15 @@ PathReport EvaluatePath(const ob::SpaceInformationPtr& si, const StateCostModel&
   const MotionSampler sampler(si.get(), cost);
   for (std::size_t i = 0; i + 1 < report.states; ++i) {
     std::vector<Eigen::VectorXd> motion = sampler.Configurations(path.getState(i), path.getState(i + 1));
+    // The integral objective's trapezoid rule over the same sub-states (DeformationIntegralObjective).
+    const double step = si->distance(path.getState(i), path.getState(i + 1)) / static_cast<double>(motion.size() - 1);
+    double previous = 0.0;
+    for (std::size_t k = 0; k < motion.size(); ++k) {
+      const deform::StateCost c = cost.model().EvaluateState(motion[k]);
+      const double value = c.feasible ? c.cost : std::numeric_limits<double>::infinity();
+      if (k > 0) report.integral_cost += 0.5 * (previous + value) * step;
+      previous = value;
+    }
     report.configurations.insert(report.configurations.end(), motion.begin() + (i == 0 ? 0 : 1), motion.end());
   }
   if (report.states == 1) report.configurations.push_back(cost.Configuration(path.getState(0)));

@@ -71,6 +71,28 @@ TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCe
   EXPECT_LT(report.deformation_cost, report.deformation_cost_per_state);
 }
 
+TEST(ScenarioProblem, EvaluatePathIntegralCostIsTheIntegralObjectivesPathCost) {
+  // The report's integral cost is what DeformationIntegralObjective charges the same path, motion
+  // by motion, on a path whose middle state sits in a soft wall (three states, two motions).
+  ProblemOptions options;
+  options.objective = ObjectiveKind::kIntegral;
+  const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(Scenario("triple_wall.cfg")), options);
+  const auto si = problem.setup->getSpaceInformation();
+  const ompl::base::State* start = problem.setup->getProblemDefinition()->getStartState(0);
+  const ompl::base::State* goal = problem.setup->getGoal()->as<ompl::base::GoalState>()->getState();
+  ompl::base::State* middle = si->allocState();
+  si->getStateSpace()->interpolate(start, goal, 0.37, middle);
+  og::PathGeometric path(si, start, middle);
+  path.append(goal);
+  si->freeState(middle);
+  const PathReport report = EvaluatePath(problem, path);
+  const auto& objective = *problem.setup->getOptimizationObjective();
+  ASSERT_NE(dynamic_cast<const DeformationIntegralObjective*>(&objective), nullptr);
+  const double expected = path.cost(problem.setup->getOptimizationObjective()).value();
+  EXPECT_GT(report.integral_cost, 0.0);
+  EXPECT_NEAR(report.integral_cost, expected, 1e-9 * expected);
+}
+
 TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   // The triple wall's start, moved into a rigid wall (option 0).
   const io::Scenario rigid = io::LoadScenario(

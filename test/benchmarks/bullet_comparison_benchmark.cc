@@ -23,6 +23,8 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <pliant/deform/calibration.h>
+#include <pliant/deform/internal/state_cost_kernel.h>
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 #include <pliant/app/scenario_problem.h>
@@ -47,6 +49,8 @@ struct Options {
   unsigned seed = 1;
   std::string scenario = PLIANT_CUBE_WALL_CFG;
   std::string csv;  // per-state rows of the paths, if set
+  BulletSettings bullet;  // solver and material (--piterations, --kvc, --kmt)
+  int hexes = 4;          // soft cube hexes per edge (6 tets each)
 };
 
 /// One side of the comparison: Bullet scene factory and our two point bodies.
@@ -96,11 +100,15 @@ std::optional<double> OurCost(const deform::DeformationCostModel& model, const E
   return c.feasible ? std::optional<double>(c.cost) : std::nullopt;
 }
 
-/// Mean thread-CPU ns of one EvaluateState at X over `repeats` calls.
-double TimeOurs(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X, int repeats) {
+/// Mean thread-CPU ns of one state evaluation at X over `repeats` calls, on the kernel path
+/// EvaluateState takes on this CPU (kBest: AVX2 where the CPU has it) or on a forced one.
+double TimeOurs(const deform::DeformationCostModel& model, const Eigen::Isometry3d& X, int repeats,
+                deform::internal::StateKernelPath path = deform::internal::StateKernelPath::kBest) {
   const double t0 = ThreadCpuNanoseconds();
   for (int r = 0; r < repeats; ++r) {
-    const deform::StateCost c = model.EvaluateState(X);
+    const deform::StateCost c = path == deform::internal::StateKernelPath::kBest
+                                    ? model.EvaluateState(X)
+                                    : deform::internal::EvaluateStateKernel(model, X, path);
     benchmark::DoNotOptimize(c);
   }
   return (ThreadCpuNanoseconds() - t0) / repeats;
@@ -114,9 +122,9 @@ Eigen::Isometry3d ToBullet(const Eigen::Isometry3d& X_m) {
   return X;
 }
 
-/// 4×4×4 hexes of a unit cube centred on B, 6 tets each: 125 nodes, 384 tets.
-TetMesh CubeMesh() {
-  const std::vector<double> b = Breakpoints(-0.5, 0.5, 4);
+/// n×n×n hexes of a unit cube centred on B, 6 tets each (n = 4: 125 nodes, 384 tets).
+TetMesh CubeMesh(int hexes) {
+  const std::vector<double> b = Breakpoints(-0.5, 0.5, hexes);
   return MakeKuhnLattice({b, b, b}, [](int, int, int) { return true; });
 }
 
@@ -164,15 +172,15 @@ void SoftPatch(bool around_hole_a, BulletSceneSpec* spec) {
 }
 
 /// The scene of one case, the cube starting at X_start (metres).
-std::unique_ptr<BulletSoftScene> MakeBulletScene(const std::string& name, bool around_hole_a,
+std::unique_ptr<BulletSoftScene> MakeBulletScene(const Options& o, const std::string& name, bool around_hole_a,
                                                  const Eigen::Isometry3d& X_start) {
   BulletSceneSpec spec;
-  spec.cube_B = CubeMesh();
+  spec.cube_B = CubeMesh(o.hexes);
   spec.anchor_nodes = AnchorNodes(spec.cube_B);
   spec.X_start = ToBullet(X_start);
   if (name == "hard") spec.rigid_boxes = WallBoxes();
   else SoftPatch(around_hole_a, &spec);
-  return std::make_unique<BulletSoftScene>(std::move(spec), BulletSettings{});
+  return std::make_unique<BulletSoftScene>(std::move(spec), o.bullet);
 }
 
 // ---- pose sets --------------------------------------------------------------------------
@@ -243,11 +251,11 @@ std::optional<PathSpec> PlannedPath(const Options& o) {
 
 /// Per-assessment times of one pose sequence.
 struct Timing {
-  std::vector<double> bullet_ms, steps, ours125_ns, ours1000_ns;
+  std::vector<double> bullet_ms, steps, ours125_ns, ours1000_ns, ours1000_lanes4_ns;
   int capped = 0, no_contact = 0;
   void Add(const Timing& t) {
     for (auto [a, b] : {std::pair{&bullet_ms, &t.bullet_ms}, {&steps, &t.steps}, {&ours125_ns, &t.ours125_ns},
-                        {&ours1000_ns, &t.ours1000_ns}})
+                        {&ours1000_ns, &t.ours1000_ns}, {&ours1000_lanes4_ns, &t.ours1000_lanes4_ns}})
       a->insert(a->end(), b->begin(), b->end());
     capped += t.capped;
     no_contact += t.no_contact;
@@ -283,6 +291,7 @@ Sample Assess(BulletSoftScene* scene, const Case& c, const Eigen::Isometry3d& X,
     timing->steps.push_back(s.bullet.steps);
     timing->ours125_ns.push_back(TimeOurs(c.ours125, X, repeats));
     timing->ours1000_ns.push_back(TimeOurs(c.ours1000, X, repeats));
+    timing->ours1000_lanes4_ns.push_back(TimeOurs(c.ours1000, X, repeats, deform::internal::StateKernelPath::kLanes4));
     timing->capped += s.bullet.capped ? 1 : 0;
     const bool touching = c.name == "hard" ? s.bullet.rigid_contacts > 0 : s.bullet.soft_contacts > 0;
     timing->no_contact += touching ? 0 : 1;
@@ -290,17 +299,21 @@ Sample Assess(BulletSoftScene* scene, const Case& c, const Eigen::Isometry3d& X,
   return s;
 }
 
+/// The headline is the thesis' 1000-point cube on both kernel paths (EvaluateState's, AVX2 on
+/// a CPU that has it, and the 4-lane SSE2 path every x86-64 has); the 125-point body follows.
 void PrintTiming(const std::string& label, const Timing& t) {
-  std::vector<double> r125, r1000;
+  std::vector<double> r1000, r1000_lanes4, r125;
   for (std::size_t i = 0; i < t.bullet_ms.size(); ++i) {
-    r125.push_back(1e6 * t.bullet_ms[i] / t.ours125_ns[i]);
     r1000.push_back(1e6 * t.bullet_ms[i] / t.ours1000_ns[i]);
+    r1000_lanes4.push_back(1e6 * t.bullet_ms[i] / t.ours1000_lanes4_ns[i]);
+    r125.push_back(1e6 * t.bullet_ms[i] / t.ours125_ns[i]);
   }
   const double ms = Mean(t.bullet_ms), steps = Mean(t.steps);
-  std::printf("%-22s %5zu %8.3f %8.3f %7.1f %5.0f %8.4f %4d %4d | %7.0f %7.0f | %8.0f %8.0f %8.0f %8.0f\n",
+  std::printf("%-22s %5zu %8.3f %8.3f %7.1f %5.0f %8.4f %4d %4d | %7.0f %7.0f %7.0f | %7.0f %7.0f %7.0f %7.0f | %7.0f\n",
               label.c_str(), t.bullet_ms.size(), ms, Median(t.bullet_ms), steps, Median(t.steps), ms / steps,
-              t.capped, t.no_contact, Mean(t.ours125_ns), Mean(t.ours1000_ns), 1e6 * ms / Mean(t.ours125_ns),
-              Median(r125), 1e6 * ms / Mean(t.ours1000_ns), Median(r1000));
+              t.capped, t.no_contact, Mean(t.ours1000_ns), Mean(t.ours1000_lanes4_ns), Mean(t.ours125_ns),
+              1e6 * ms / Mean(t.ours1000_ns), Median(r1000), 1e6 * ms / Mean(t.ours1000_lanes4_ns),
+              Median(r1000_lanes4), 1e6 * ms / Mean(t.ours125_ns));
 }
 
 std::string Rho(const std::vector<double>& a, const std::vector<double>& b) {
@@ -320,6 +333,28 @@ struct Series {
     bullet.insert(bullet.end(), a.bullet.begin(), a.bullet.end());
   }
 };
+
+/// The single factor that turns our state cost into Bullet's deformed volume in m³ (the
+/// thesis' "Calib. cost (m³)", §3.3.5): deform::Calibrate's mean ratio over the press poses
+/// where both are non-zero. Bullet's D is in units³ of 0.1 m.
+void PrintCalibration(const std::string& name, const Series& press) {
+  for (const auto& [body, ours] : {std::pair{"125 pts", &press.ours125}, std::pair{"1000 pts", &press.ours1000}}) {
+    std::vector<deform::CalibrationSample> samples;
+    for (std::size_t i = 0; i < ours->size(); ++i)
+      samples.push_back({"press", "1", static_cast<std::int64_t>(i), (*ours)[i],
+                         press.bullet[i] / (kUnitsPerMetre * kUnitsPerMetre * kUnitsPerMetre)});
+    deform::CalibrationResult r;
+    try {
+      r = deform::Calibrate(samples, deform::CalibrationParams{});
+    } catch (const std::invalid_argument& e) {
+      std::printf("  %-5s %-8s no factor: %s\n", name.c_str(), body, e.what());
+      continue;
+    }
+    std::printf("  %-5s %-8s factor %.4g m^3 per cost unit (median ratio %.4g, least squares %.4g, R^2 %s)\n",
+                name.c_str(), body, r.factor, r.median_factor, r.least_squares_scale,
+                r.r_squared ? std::to_string(*r.r_squared).c_str() : "n/a");
+  }
+}
 
 /// Spearman inputs of one path or of a pool of paths: all feasible states, and the entry part
 /// (body origin not past the wall's mid-plane z = 0.24 m, i.e. while the cube is pushed in).
@@ -357,8 +392,10 @@ void PrintAnswers(const std::string& label, const Answers& a) {
 }
 
 int Run(const Options& o) {
-  std::printf("Bullet %d.%02d (btScalar %zu bytes); cube 5x5x5 and 10x10x10 points vs 384-tet soft cube\n",
-              btGetVersion() / 100, btGetVersion() % 100, sizeof(btScalar));
+  std::printf("Bullet %d.%02d (btScalar %zu bytes); cube 5x5x5 and 10x10x10 points vs a %d^3-hex soft cube; "
+              "piterations %d, kVC %g, kMT %g\n",
+              btGetVersion() / 100, btGetVersion() % 100, sizeof(btScalar), o.hexes, o.bullet.piterations,
+              o.bullet.kvc, o.bullet.kmt);
   const std::vector<Eigen::Isometry3d> press = PressPoses(o.warmup + o.poses);
   std::vector<PathSpec> paths = HolePaths(o.path_step);
   if (o.plan) {
@@ -379,11 +416,11 @@ int Run(const Options& o) {
     // Press poses: start 2 cm (0.2 edge) in front of the wall, approach untimed.
     Eigen::Isometry3d X_start = press.front();
     X_start.translation().z() = 0.15;
-    std::unique_ptr<BulletSoftScene> scene = MakeBulletScene(name, false, X_start);
+    std::unique_ptr<BulletSoftScene> scene = MakeBulletScene(o, name, false, X_start);
     if (name == "hard") {
       const auto n = scene->cube_size();
       std::printf("Bullet cube: %d nodes, %d tets, %d links, %d faces; soft patches %d tets\n", n[0], n[1], n[2],
-                  n[3], MakeBulletScene("soft", false, X_start)->slab_tets());
+                  n[3], MakeBulletScene(o, "soft", false, X_start)->slab_tets());
     }
     Timing press_timing, path_timing;
     Answers press_answers;
@@ -395,7 +432,7 @@ int Run(const Options& o) {
     Answers pooled;
     for (const PathSpec& path : paths) {
       if (name == "soft" && !path.soft_too) continue;
-      std::unique_ptr<BulletSoftScene> s = MakeBulletScene(name, true, path.poses.front());
+      std::unique_ptr<BulletSoftScene> s = MakeBulletScene(o, name, true, path.poses.front());
       Answers a;
       for (std::size_t i = 0; i < path.poses.size(); ++i) {
         const Sample x = Assess(s.get(), c, path.poses[i], o.repeats / 10, &path_timing);
@@ -418,14 +455,19 @@ int Run(const Options& o) {
 
   std::printf("\n== per-assessment time (thread CPU). Bullet: tow 4+ steps from the previous pose, then step until\n"
               "   the windowed deformation settles; ours: one EvaluateState at the pose ==\n");
-  std::printf("%-22s %5s %8s %8s %7s %5s %8s %4s %4s | %7s %7s | %8s %8s %8s %8s\n", "case, poses", "n", "B mean",
-              "B med", "steps", "med", "ms/step", "cap", "free", "ns 125", "ns 1000", "B/125", "med", "B/1000",
-              "med");
-  std::printf("%-22s %5s %8s %8s %7s %5s %8s %4s %4s | %7s %7s | %8s %8s %8s %8s\n", "", "", "ms", "ms", "", "", "",
-              "", "", "", "", "ratio", "ratio", "ratio", "ratio");
+  std::printf("%-22s %5s %8s %8s %7s %5s %8s %4s %4s | %7s %7s %7s | %7s %7s %7s %7s | %7s\n", "case, poses", "n",
+              "B mean", "B med", "steps", "med", "ms/step", "cap", "free", "ns 1k", "ns 1k", "ns 125", "B/1k", "med",
+              "B/1k", "med", "B/125");
+  std::printf("%-22s %5s %8s %8s %7s %5s %8s %4s %4s | %7s %7s %7s | %7s %7s %7s %7s | %7s\n", "", "", "ms", "ms", "",
+              "", "", "", "", "best", "4-lane", "best", "best", "best", "4-lane", "4-lane", "best");
   for (const auto& [label, t] : timings) PrintTiming(label, t);
-  std::printf("(ratio = mean Bullet / mean ours; med = median over poses of the per-pose ratio; cap = settle cap hit;\n"
-              " free = poses where Bullet reports no cube contact)\n");
+  std::printf("(B/x = mean Bullet / mean ours; med = median over poses of the per-pose ratio; best = the path\n"
+              " EvaluateState takes here (%s), 4-lane = the SSE2 path forced; cap = settle cap hit; free = poses\n"
+              " where Bullet reports no cube contact)\n",
+              deform::internal::StateKernelPathAvailable(deform::internal::StateKernelPath::kAvx2) ? "AVX2" : "4-lane");
+
+  std::printf("\n== calibration: Bullet's deformed volume ~ factor x our state cost, press poses ==\n");
+  for (const auto& [name, per_path] : answers) PrintCalibration(name, per_path.front().second.all);
 
   std::printf("\n== Spearman rank correlation, our state cost vs Bullet deformation (cube + slab, sum |V - V0|) ==\n");
   for (const auto& [name, per_path] : answers) {
@@ -466,6 +508,10 @@ Options ParseOptions(int argc, char** argv, bool* help) {
     else if (key == "--no-plan") o.plan = false;
     else if (key == "--scenario") o.scenario = value;
     else if (key == "--csv") o.csv = value;
+    else if (key == "--piterations") o.bullet.piterations = static_cast<int>(number(1));
+    else if (key == "--kvc") o.bullet.kvc = static_cast<float>(number(0));
+    else if (key == "--kmt") o.bullet.kmt = static_cast<float>(number(0));
+    else if (key == "--hexes") o.hexes = static_cast<int>(number(1));
     else PLIANT_THROW_UNLESS(false, "unknown option '" << arg << "' (see --help)");
   }
   return o;
@@ -480,7 +526,8 @@ int main(int argc, char** argv) {
     const pliant::bench::Options o = pliant::bench::ParseOptions(argc, argv, &help);
     if (help) {
       std::printf("options: --poses=200 --warmup=10 --repeats=500 --path-step=0.005 --plan-time=10 --seed=1\n"
-                  "         --no-plan --scenario=<cube_wall.cfg> --csv=<per-state rows of the paths>\n");
+                  "         --no-plan --scenario=<cube_wall.cfg> --csv=<per-state rows of the paths>\n"
+                  "         Bullet: --piterations=2 --kvc=20 --kmt=0 (pose matching, 0 = off) --hexes=4\n");
       return 0;
     }
     return pliant::bench::Run(o);

@@ -102,6 +102,7 @@ struct BulletSettings {
   float klst = 0.8f;        ///< Link stiffness.
   int piterations = 2;      ///< Position solver iterations.
   float kvc = 20.0f;        ///< Volume conservation.
+  float kmt = 0.0f;         ///< Pose (shape) matching toward the rest shape; 0 = off.
   float kdp = 0.05f;        ///< Damping.
   float kdf = 0.5f;         ///< Dynamic friction.
   float kkhr = 1.0f;        ///< Contact hardness against static/kinematic bodies.
@@ -307,7 +308,8 @@ class BulletSoftScene final {
     body->getCollisionShape()->setMargin(settings_.margin);
     body->setVolumeMass(1.0f);
     for (int p : pins) body->setMass(p, 0.0f);
-    body->setPose(true, false);
+    body->m_cfg.kMT = settings_.kmt;
+    body->setPose(true, settings_.kmt > 0.0f);
     world_->addSoftBody(body.get());
     return body;
   }

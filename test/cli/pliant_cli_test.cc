@@ -101,7 +101,7 @@ TEST(PliantCli, PlanJsonFollowsTheDocumentedContractOnEveryBundledScenario) {
   const char* strings[] = {"scenario", "scenario_file", "planner", "objective", "status"};
   const char* numbers[] = {"p", "seed", "time_limit_s", "time_s"};
   const char* path_numbers[] = {"length", "deformation_cost", "deformation_cost_per_state", "path_state_cost",
-                                "max_state_cost"};
+                                "max_state_cost", "integral_cost"};
   for (const std::string& plan : plans) {
     const CliRun run = RunPliant("plan " + plan + " --planner rrtconnect --seed 1 --time 20 --json");
     ASSERT_EQ(run.exit_code, 0) << plan << "\n" << run.out;

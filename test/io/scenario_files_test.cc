@@ -3,11 +3,13 @@
 /// The shipped scenario files reproduce the in-code scenes of test/support/test_scenes.h cell
 /// for cell (all four triple-wall options via overrides), and multi_cost.cfg has the stored
 /// layout of the thesis data.
+#include <pliant/deform/deformation_cost_model.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -118,6 +120,34 @@ TEST(ScenarioFiles, CubeWallHoleWidthsInCells) {
   };
   EXPECT_EQ(open_cells_along_x(0, 24), 6);    // hole A: 0.06 m, narrower than the 0.1 m cube
   EXPECT_EQ(open_cells_along_x(24, 48), 12);  // hole B: 0.1125 m covers 12 cell centres
+}
+
+// The published cube-wall scene (cube_wall_thesis.cfg, issue 10 item 1) is what its header says:
+// both padded holes are narrower than the cube and cost, the larger one (B) less; the wall
+// between them stops the rigid centre; without the padding the two holes would cost the same.
+TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
+  const auto max_cost_along_line = [](const Scenario& scenario, double x, double y) -> std::optional<double> {
+    const deform::DeformationCostModel model(BuildEnvironment(scenario), BuildBody(scenario),
+                                             deform::DeformationCostModelParams{ScenarioOutOfBounds(scenario)});
+    double worst = 0.0;
+    for (int i = 0; i <= 320; ++i) {  // z from 0.08 to 0.40 m in 1 mm steps, cube axis-aligned
+      const deform::StateCost c = model.EvaluateState(Eigen::Isometry3d(Eigen::Translation3d(x, y, 0.08 + 0.001 * i)));
+      if (!c.feasible) return std::nullopt;
+      worst = std::max(worst, c.cost);
+    }
+    return worst;
+  };
+  const Scenario padded = LoadScenario(ScenarioFile("cube_wall_thesis.cfg"));
+  ASSERT_TRUE(padded.grid.has_value());
+  EXPECT_EQ(padded.grid->padding, 0.01);
+  EXPECT_EQ(BuildBody(padded)->size(), 125);
+  // 3 layers of the 5 x 5 cube in the 6 cm padded wall: 24 (A) and 16 (B) shell points per layer.
+  EXPECT_EQ(max_cost_along_line(padded, 0.165, 0.245), std::optional<double>(72.0));
+  EXPECT_EQ(max_cost_along_line(padded, 0.325, 0.245), std::optional<double>(48.0));
+  EXPECT_EQ(max_cost_along_line(padded, 0.245, 0.245), std::nullopt);
+  const Scenario unpadded = LoadScenario(ScenarioFile("cube_wall_thesis.cfg"), {"pliant.grid:padding=0"});
+  EXPECT_EQ(max_cost_along_line(unpadded, 0.165, 0.245), std::optional<double>(32.0));
+  EXPECT_EQ(max_cost_along_line(unpadded, 0.325, 0.245), std::optional<double>(32.0));
 }
 
 TEST(ScenarioFiles, MultiCostHasTheStoredLayout) {

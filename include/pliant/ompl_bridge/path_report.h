@@ -26,6 +26,9 @@ struct PathReport {
   /// Σ of the state costs at the path's own states, first included (no sub-samples): what the
   /// lattice A* minimises as deformation and the thesis' tables count.
   double path_state_cost = 0.0;
+  /// ∫ c ds by DeformationIntegralObjective's trapezoid rule over the samples of each motion (the
+  /// "integral cost" of T-RRT papers and the thesis' Table 3.1); +inf if a sample is infeasible.
+  double integral_cost = 0.0;
   bool feasible = true;                     ///< Every path state within bounds, every sample valid.
   std::vector<Eigen::VectorXd> configurations;  ///< The samples, start to goal.
 };
