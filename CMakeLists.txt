@@ -79,7 +79,8 @@ add_library(pliant_core
   src/model/cost_model.cc
   src/model/kinematic_tree.cc
   src/model/voxelize.cc
-  src/planning/deformation_astar.cc)
+  src/planning/deformation_astar.cc
+  src/sim/surface_normal_grid.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
 target_compile_features(pliant_core PUBLIC cxx_std_17)

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Surface normals: a box's face, edge and corner cells carry its exact normals, the lookup
+/// picks the one whose entry direction matches the motion, rotated boxes rotate them, and the
+/// SDF pass points outward on a shape that is not a box.
+#include <pliant/sim/surface_normal_grid.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include <support/expect_throws_message.h>
+
+namespace pliant::sim {
+namespace {
+
+constexpr double kRes = 0.1;
+
+// A 20³ grid of 0.1 m cells from the origin, occupied where `inside(centre)`.
+template <typename Inside>
+std::shared_ptr<const grid::SignedDistanceField> Field(Inside&& inside) {
+  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), kRes, grid::GridIndex(20, 20, 20));
+  grid::VoxelGrid<std::uint8_t> occupied(g, 0);
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) occupied[i] = inside(g.CellCenter(g.IndexOf(i))) ? 1 : 0;
+  return std::make_shared<const grid::SignedDistanceField>(
+      grid::BuildSignedDistanceField(occupied, [](std::uint8_t v) { return v != 0; }));
+}
+
+const Eigen::Vector3d kCentre(1.0, 1.0, 1.0), kHalf(0.5, 0.4, 0.3);
+
+bool InBox(const Eigen::Isometry3d& X_BW, const Eigen::Vector3d& p_W) {
+  return ((X_BW * p_W).cwiseAbs() - kHalf).maxCoeff() <= 1e-9;
+}
+
+TEST(SurfaceNormalGrid, BoxFaceEdgeAndCornerCellsCarryTheExactNormals) {
+  const Eigen::Isometry3d X_WB = Eigen::Isometry3d(Eigen::Translation3d(kCentre));
+  SurfaceNormalGrid normals(Field([&](const Eigen::Vector3d& p) { return InBox(X_WB.inverse(), p); }));
+  normals.AddBox(X_WB, kHalf);
+  const grid::GridGeometry& g = normals.geometry();
+  const auto cell_at = [&](const Eigen::Vector3d& p) { return normals.Cell(*g.WorldToIndex(p)); };
+  // Face cell: the middle of the +x face (one cell inside it).
+  const CellNormals* face = cell_at(kCentre + Eigen::Vector3d(0.45, 0.0, 0.05));
+  ASSERT_NE(face, nullptr);
+  ASSERT_EQ(face->count, 1);
+  EXPECT_TRUE(face->normals[0].isApprox(Eigen::Vector3f::UnitX()));
+  // Edge cell: +x, +y edge.
+  const CellNormals* edge = cell_at(kCentre + Eigen::Vector3d(0.45, 0.35, 0.05));
+  ASSERT_NE(edge, nullptr);
+  EXPECT_EQ(edge->count, 2);
+  // Corner cell: +x, −y, +z.
+  const Eigen::Vector3d corner_p = kCentre + Eigen::Vector3d(0.45, -0.35, 0.25);
+  const CellNormals* corner = cell_at(corner_p);
+  ASSERT_NE(corner, nullptr);
+  EXPECT_EQ(corner->count, 3);
+  // The lookup picks the normal of the face the motion enters through.
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(-1, 0, 0))->isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0, 1, 0))->isApprox(-Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0.1, 0.2, -3))->isApprox(Eigen::Vector3d::UnitZ()));
+  // Deep inside (more than 1.5 cells from every face) only the SDF pass's normal remains.
+  const CellNormals* deep = cell_at(kCentre + Eigen::Vector3d(0.05, 0.05, 0.05));
+  ASSERT_NE(deep, nullptr);
+  EXPECT_FALSE(deep->from_box);
+  // Free cells and points outside the grid have no normal.
+  EXPECT_EQ(cell_at(Eigen::Vector3d(0.05, 0.05, 0.05)), nullptr);
+  EXPECT_FALSE(normals.Lookup(Eigen::Vector3d(0.05, 0.05, 0.05), Eigen::Vector3d::UnitX()));
+  EXPECT_FALSE(normals.Lookup(Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d::UnitX()));
+}
+
+TEST(SurfaceNormalGrid, RotatedBoxesRotateTheirNormals) {
+  const Eigen::Isometry3d X_WB =
+      Eigen::Translation3d(kCentre) * Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ());
+  SurfaceNormalGrid normals(Field([&](const Eigen::Vector3d& p) { return InBox(X_WB.inverse(), p); }));
+  normals.AddBox(X_WB, kHalf);
+  const grid::GridGeometry& g = normals.geometry();
+  int faces = 0;
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    const CellNormals* cell = normals.Cell(g.IndexOf(i));
+    if (cell == nullptr || !cell->from_box || cell->count != 1) continue;
+    // A face cell's normal is one of the rotated box's six face normals, and the lookup returns it.
+    const Eigen::Vector3d n = cell->normals[0].cast<double>();
+    double best = 0.0;
+    for (int axis = 0; axis < 3; ++axis) best = std::max(best, std::abs(n.dot(X_WB.linear().col(axis))));
+    EXPECT_NEAR(best, 1.0, 1e-6);
+    const std::optional<Eigen::Vector3d> looked_up = normals.Lookup(g.CellCenter(g.IndexOf(i)), -n);
+    ASSERT_TRUE(looked_up);
+    EXPECT_TRUE(looked_up->isApprox(n, 1e-6));
+    ++faces;
+  }
+  EXPECT_GT(faces, 50);
+}
+
+TEST(SurfaceNormalGrid, SdfNormalsPointOutwardOnASphere) {
+  const SurfaceNormalGrid normals(Field([](const Eigen::Vector3d& p) { return (p - kCentre).norm() <= 0.6; }));
+  const grid::GridGeometry& g = normals.geometry();
+  int checked = 0;
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    const grid::GridIndex c = g.IndexOf(i);
+    const Eigen::Vector3d p = g.CellCenter(c);
+    const double r = (p - kCentre).norm();
+    if (r > 0.6 || r < 0.45) continue;  // the outer shell of filled cells
+    const std::optional<Eigen::Vector3d> n = normals.Lookup(p, Eigen::Vector3d::Zero());
+    ASSERT_TRUE(n) << c.transpose();
+    EXPECT_NEAR(n->norm(), 1.0, 1e-6);
+    EXPECT_GT(n->dot((p - kCentre) / r), 0.8) << c.transpose();
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(SurfaceNormalGrid, BadInputsAreClearErrors) {
+  PLIANT_EXPECT_INVALID_ARGUMENT(SurfaceNormalGrid(nullptr), "the SDF is null");
+  SurfaceNormalGrid normals(Field([](const Eigen::Vector3d&) { return false; }));
+  PLIANT_EXPECT_INVALID_ARGUMENT(normals.AddBox(Eigen::Isometry3d::Identity(), Eigen::Vector3d(1, 0, 1)),
+                                 "half extents must be finite and > 0");
+  Eigen::Isometry3d nan = Eigen::Isometry3d::Identity();
+  nan.translation().x() = NAN;
+  PLIANT_EXPECT_INVALID_ARGUMENT(normals.AddBox(nan, kHalf), "the box pose is not finite");
+}
+
+}  // namespace
+}  // namespace pliant::sim
