@@ -54,10 +54,11 @@ if(PLIANT_SANITIZE)
   add_compile_definitions(PLIANT_SANITIZE=1)  # e.g. no RLIMIT_AS (ASan's shadow), longer test time caps
 endif()
 
-# pliant::core — the compiled, non-template part of the layers core .. planning (docs/architecture.md
+# pliant::core — the compiled, non-template part of the layers core .. sim (docs/architecture.md
 # "Compiled core"): the EDT driver; DeformationCostModel's construction, contacts, broad phase and
 # state-cost loops (the hot per-point kernels are always-inline templates instantiated here);
-# path costs; calibration; kinematic-tree building; mesh voxelization; the lattice A* search.
+# path costs; calibration; kinematic-tree building; mesh voxelization; the lattice A* search;
+# the simulator's surface-normal grid.
 # Templates stay in the headers. pliant::pliant links it, so users still
 # link only pliant::pliant. Defined after the sanitizer flags, which it must get too.
 add_library(pliant_core

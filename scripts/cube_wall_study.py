@@ -140,6 +140,18 @@ def mann_whitney(x, y):
     return u1, math.erfc(max(z, 0.0) / math.sqrt(2.0))
 
 
+def fisher_exact(a_solved, a_runs, b_solved, b_runs):
+    """Two-sided Fisher exact test of solved counts (2 x 2 table): p of tables as or less likely."""
+    n, row, col = a_runs + b_runs, a_runs, a_solved + b_solved
+
+    def prob(k):
+        return math.comb(col, k) * math.comb(n - col, row - k) / math.comb(n, row)
+
+    observed = prob(a_solved)
+    lo, hi = max(0, row + col - n), min(row, col)
+    return min(1.0, sum(prob(k) for k in range(lo, hi + 1) if prob(k) <= observed * (1 + 1e-9)))
+
+
 def read_path(file):
     states = []
     with open(file) as f:
@@ -298,18 +310,32 @@ def report(args):
             u, pv = mann_whitney(x, y)
             mx, my = statistics.median(x) if x else float("nan"), statistics.median(y) if y else float("nan")
             # The claim's direction: config below baseline (faster, or cheaper).
-            if pv != pv or pv >= 0.05:
+            if len(x) < 3 or len(y) < 3:
+                d = "not testable (fewer than 3 solved)"
+            elif pv != pv or pv >= 0.05:
                 d = "no difference (p >= 0.05)"
             else:
                 d = "as claimed" if u < len(x) * len(y) / 2.0 else "reversed"
             verdicts.setdefault((claim, a, b), []).append(d)
             print(f"| {claim} | {p['name']} | {a} vs {b} | {fmt(mx)} vs {fmt(my)} | {fmt(u)} | {fmt_p(pv)} | {d} |")
     print()
-    print("| claim | config vs baseline | as claimed / no difference / reversed (placements) |")
+    print("| placement | config vs baseline | solved | Fisher exact p |")
+    print("|---|---|---|---|")
+    for _, a, b, measure in PAIRS:
+        if measure != "times":
+            continue
+        for p in placements:
+            r = results[p["name"]]
+            if a in r and b in r:
+                pv = fisher_exact(r[a]["solved"], r[a]["runs"], r[b]["solved"], r[b]["runs"])
+                print(f"| {p['name']} | {a} vs {b} | {r[a]['solved']}/{r[a]['runs']} vs {r[b]['solved']}/{r[b]['runs']} "
+                      f"| {fmt_p(pv)} |")
+    print()
+    print("| claim | config vs baseline | as claimed / no difference / reversed / not testable (placements) |")
     print("|---|---|---|")
     for (claim, a, b), ds in verdicts.items():
         print(f"| {claim} | {a} vs {b} | {ds.count('as claimed')} / {ds.count('no difference (p >= 0.05)')} / "
-              f"{ds.count('reversed')} |")
+              f"{ds.count('reversed')} / {ds.count('not testable (fewer than 3 solved)')} |")
     if args.svg:
         svg(results, args.svg)
         print(f"\nwrote {args.svg}")

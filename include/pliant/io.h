@@ -15,3 +15,4 @@
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 #include <pliant/io/scenario_assets.h>
+#include <pliant/io/velocity_samples.h>

@@ -5,9 +5,13 @@
 /// reference or inline, overrides, the run seed, and one test per class of bad input.
 #include <pliant/io/benchmark_config.h>
 
+#include <pliant/deform/deformation_cost_model.h>
+#include <pliant/io/scenario.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -172,6 +176,44 @@ TEST(BenchmarkConfig, BundledConfigsParse) {
   std::set<std::string> names;
   for (const BenchmarkPlanner& p : cube.planners) names.insert(p.planner);
   EXPECT_EQ(names, (std::set<std::string>{"gradienttrrt", "trrt"}));
+}
+
+// The cube-wall study (issue 10): its configs parse, and every placement of placements.txt,
+// applied as the -D overrides scripts/cube_wall_study.py passes, gives a start and a goal that
+// are feasible on the published scene (so no run of the study is wasted on a bad placement).
+TEST(BenchmarkConfig, CubeWallStudyPlacementsAreFeasible) {
+  const std::string dir = std::string(PLIANT_TEST_DATA_DIR) + "/benchmarks/cube_wall_study/";
+  const BenchmarkConfig tuning = LoadBenchmarkConfig(dir + "tuning.cfg");
+  EXPECT_EQ(tuning.planners.size(), 7u);
+  std::ifstream placements(dir + "placements.txt");
+  ASSERT_TRUE(placements.good());
+  std::string line;
+  int rows = 0;
+  while (std::getline(placements, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    std::string name;
+    double v[8];
+    in >> name;
+    for (double& x : v) in >> x;
+    ASSERT_FALSE(in.fail()) << line;
+    SCOPED_TRACE(name);
+    std::vector<std::string> overrides;
+    const char* keys[] = {"x", "y", "z", "theta"};
+    for (int k = 0; k < 8; ++k)
+      overrides.push_back(std::string("problem:") + (k < 4 ? "start." : "goal.") + keys[k % 4] + "=" + std::to_string(v[k]));
+    const BenchmarkConfig c = LoadBenchmarkConfig(dir + "study.cfg", overrides);
+    ASSERT_EQ(c.planners.size(), 7u);
+    EXPECT_EQ(c.benchmark.run_count, 30);
+    deform::DeformationCostModelParams params;
+    params.out_of_bounds = ScenarioOutOfBounds(c.scenario);
+    const deform::DeformationCostModel model(BuildEnvironment(c.scenario), BuildBody(c.scenario), params);
+    EXPECT_TRUE(model.EvaluateState(c.scenario.problem.start.ToIsometry()).feasible);
+    EXPECT_TRUE(model.EvaluateState(c.scenario.problem.goal.ToIsometry()).feasible);
+    EXPECT_NEAR(c.scenario.problem.goal.position.x(), v[4], 1e-6);
+    ++rows;
+  }
+  EXPECT_GE(rows, 5);
 }
 
 TEST(BenchmarkConfig, RunSeedIsDeterministicDistinctAndPositive) {

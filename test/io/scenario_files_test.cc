@@ -127,8 +127,9 @@ TEST(ScenarioFiles, CubeWallHoleWidthsInCells) {
 // between them stops the rigid centre; without the padding the two holes would cost the same.
 TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
   const auto max_cost_along_line = [](const Scenario& scenario, double x, double y) -> std::optional<double> {
-    const deform::DeformationCostModel model(BuildEnvironment(scenario), BuildBody(scenario),
-                                             deform::DeformationCostModelParams{ScenarioOutOfBounds(scenario)});
+    deform::DeformationCostModelParams params;
+    params.out_of_bounds = ScenarioOutOfBounds(scenario);
+    const deform::DeformationCostModel model(BuildEnvironment(scenario), BuildBody(scenario), params);
     double worst = 0.0;
     for (int i = 0; i <= 320; ++i) {  // z from 0.08 to 0.40 m in 1 mm steps, cube axis-aligned
       const deform::StateCost c = model.EvaluateState(Eigen::Isometry3d(Eigen::Translation3d(x, y, 0.08 + 0.001 * i)));
