@@ -27,6 +27,8 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+from bench_summary import fmt, quartiles  # noqa: E402  (the same distributions as the stock tables)
 STUDY = os.path.join(HERE, "..", "data", "benchmarks", "cube_wall_study")
 CONFIG = os.path.join(STUDY, "study.cfg")
 PLACEMENTS = os.path.join(STUDY, "placements.txt")
@@ -96,21 +98,6 @@ def run(args):
 
 # ---- report --------------------------------------------------------------------------------
 
-def quartiles(values):
-    """(q1, median, q3) by linear interpolation; NaNs for no values."""
-    if not values:
-        return (float("nan"),) * 3
-    v = sorted(values)
-
-    def at(q):
-        x = q * (len(v) - 1)
-        lo = int(x)
-        hi = min(lo + 1, len(v) - 1)
-        return v[lo] + (v[hi] - v[lo]) * (x - lo)
-
-    return at(0.25), at(0.5), at(0.75)
-
-
 def mann_whitney(x, y):
     """Two-sided Mann-Whitney U test: (U of x, p). Normal approximation with the tie and
     continuity corrections; p = nan if either sample is empty or every value is tied."""
@@ -172,14 +159,6 @@ def holes_used(states):
             x, y = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
             used.append(min(HOLES, key=lambda h: math.hypot(x - HOLES[h][0], y - HOLES[h][1])))
     return used
-
-
-def fmt(x, digits=3):
-    if x != x:
-        return "–"
-    if abs(x) >= 1000:
-        return f"{x:,.0f}".replace(",", " ")
-    return f"{x:.{digits}g}"
 
 
 def fmt_p(p):
