@@ -42,7 +42,7 @@ def read_placements():
     rows = []
     with open(PLACEMENTS) as f:
         for line in f:
-            line = line.split("#", 1)[0].strip() if line.lstrip().startswith("#") else line.strip()
+            line = line.split("#", 1)[0].strip()
             if not line:
                 continue
             fields = line.split()
