@@ -58,7 +58,7 @@ endif()
 # "Compiled core"): the EDT driver; DeformationCostModel's construction, contacts, broad phase and
 # state-cost loops (the hot per-point kernels are always-inline templates instantiated here);
 # path costs; calibration; kinematic-tree building; mesh voxelization; the lattice A* search;
-# the simulator's surface-normal grid.
+# the simulator's surface-normal grid and contact simulator.
 # Templates stay in the headers. pliant::pliant links it, so users still
 # link only pliant::pliant. Defined after the sanitizer flags, which it must get too.
 add_library(pliant_core
@@ -81,6 +81,7 @@ add_library(pliant_core
   src/model/kinematic_tree.cc
   src/model/voxelize.cc
   src/planning/deformation_astar.cc
+  src/sim/contact_simulator.cc
   src/sim/surface_normal_grid.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)

@@ -5,3 +5,4 @@
 
 #include <pliant/app/robot_problem.h>
 #include <pliant/app/scenario_problem.h>
+#include <pliant/app/simulation_problem.h>

@@ -15,4 +15,5 @@
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 #include <pliant/io/scenario_assets.h>
+#include <pliant/io/scenario_simulation.h>
 #include <pliant/io/velocity_samples.h>

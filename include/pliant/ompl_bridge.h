@@ -3,6 +3,7 @@
 /// Umbrella header of the `ompl_bridge` layer: the deformation cost model behind OMPL's seams.
 #pragma once
 
+#include <pliant/ompl_bridge/contact_state_propagator.h>
 #include <pliant/ompl_bridge/deformation_astar_planner.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>

@@ -3,6 +3,7 @@
 # file in, an OMPL problem out" link it.
 add_library(pliant_app
   robot_problem.cc
+  simulation_problem.cc
   scenario_problem.cc)
 add_library(pliant::app ALIAS pliant_app)
 set_target_properties(pliant_app PROPERTIES EXPORT_NAME app OUTPUT_NAME pliant_app)

@@ -97,4 +97,20 @@ std::vector<double> ParseParetoWeights(const std::string& text) {
   return values;
 }
 
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text) {
+  std::string spaced = text;
+  std::replace(spaced.begin(), spaced.end(), ',', ' ');
+  std::istringstream in(spaced);
+  std::vector<double> values;
+  for (std::string field; in >> field;) {
+    double v = 0.0;
+    const core::NumberStatus status = core::ParseDouble(field, &v);
+    if (status != core::NumberStatus::kOk)
+      throw ArgumentError(option + " '" + text + "': " + core::Describe(status, false) + ", got '" + field + "'");
+    values.push_back(v);
+  }
+  if (values.empty()) throw ArgumentError(option + ": expected a list of numbers, got '" + text + "'");
+  return values;
+}
+
 }  // namespace pliant::cli

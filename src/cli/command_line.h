@@ -62,6 +62,11 @@ CLI::Option* AddNumberOption(CLI::App* app, const std::string& name, T& target, 
   return option;
 }
 
+/// Parses a list of finite numbers separated by commas and/or blanks (a configuration given on
+/// the command line, e.g. `--from "1,2,0.5"`), each through core::ParseDouble.
+/// @throws ArgumentError naming `option`, the text and the bad field; an empty list is an error.
+std::vector<double> ParseNumberList(const std::string& option, const std::string& text);
+
 /// Largest number of weights ParseParetoWeights accepts.
 inline constexpr std::size_t kMaxParetoWeights = 100001;
 

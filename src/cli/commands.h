@@ -100,6 +100,20 @@ struct ValidateOptions {
   bool json = false;                 ///< One JSON object on stdout.
 };
 
+/// Options of `pliant simulate` (the contact simulator on a scenario with `[pliant.sim]`).
+struct SimulateOptions {
+  std::string scenario;              ///< Scenario file (required).
+  std::vector<std::string> defines;  ///< Scenario overrides SECTION:KEY=VALUE.
+  std::string from;                  ///< Start configuration; empty: the scenario's start.
+  std::string to;                    ///< Target configuration; empty: the scenario's goal.
+  int particles = 0;                 ///< > 0: replaces [pliant.sim] particles.
+  std::string noise;                 ///< Non-empty: replaces [pliant.sim] noise (none, additive, ...).
+  std::uint64_t seed = 1;            ///< Particle i draws from core::DeriveSeed(seed, i).
+  int threads = 0;                   ///< 0: all hardware threads.
+  std::string out_dir;               ///< Write particles.csv and trajectories.svg here.
+  bool json = false;                 ///< One JSON object on stdout.
+};
+
 /// The default scenario of `pliant plan` without arguments.
 inline constexpr const char* kDefaultScenario = "triple_wall.cfg";
 
@@ -117,6 +131,8 @@ int RunPareto(const ParetoOptions& options, const std::string& argv0);
 int RunCalibrate(const CalibrateOptions& options);
 /// Runs `pliant validate`; returns 0 when every state is valid, 2 when some are not.
 int RunValidate(const ValidateOptions& options, const std::string& argv0);
+/// Runs `pliant simulate`; returns 0.
+int RunSimulate(const SimulateOptions& options);
 /// Runs `pliant voxelize`; returns 0 after writing the grid file.
 int RunVoxelize(const VoxelizeOptions& options);
 

@@ -38,6 +38,7 @@ struct AllOptions {
   ParetoOptions pareto;
   CalibrateOptions calibrate;
   ValidateOptions validate;
+  SimulateOptions simulate;
 };
 
 Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
@@ -158,6 +159,26 @@ Subcommand AddValidate(CLI::App& app, ValidateOptions& validate, const std::stri
   return {cmd, [&validate, argv0] { return RunValidate(validate, argv0); }};
 }
 
+Subcommand AddSimulate(CLI::App& app, SimulateOptions& simulate) {
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Simulate particles of the compliant controller toward a target through contact (thesis App. B)");
+  cmd->add_option("scenario", simulate.scenario, "Scenario file (.cfg) with a [pliant.sim] section")->required();
+  cmd->add_option("--define,-D", simulate.defines, "Scenario override SECTION:KEY=VALUE (repeatable)");
+  cmd->add_option("--from", simulate.from,
+                  "Start configuration: x,y,z (r3), x,y,theta (se2) or x,y,z,qx,qy,qz,qw (se3); default: the start");
+  cmd->add_option("--to", simulate.to, "Target configuration, as --from; default: the goal");
+  AddNumberOption(cmd, "--particles,-n", simulate.particles, "Particles (default: [pliant.sim] particles)")
+      ->check(Positive());
+  cmd->add_option("--noise", simulate.noise,
+                  "Noise model replacing [pliant.sim] noise: none, additive, proportional, thesis, binned "
+                  "(its parameters come from the scenario)");
+  AddNumberOption(cmd, "--seed", simulate.seed, "Seed; particle i draws from DeriveSeed(seed, i)")->capture_default_str();
+  AddNumberOption(cmd, "--threads", simulate.threads, "Threads (0: all)")->check(NonNegative())->capture_default_str();
+  cmd->add_option("--out,-o", simulate.out_dir, "Write particles.csv and trajectories.svg into this folder");
+  cmd->add_flag("--json", simulate.json, "Print exactly one JSON object on stdout");
+  return {cmd, [&simulate] { return RunSimulate(simulate); }};
+}
+
 // Runs the parsed subcommand; an error is printed on stderr with exit code 1.
 // The error object a --json run prints on stdout (docs/file_formats.md, "Errors"), so that a
 // script reading stdout never gets an empty document: the message, its kind and, where known, the
@@ -231,7 +252,7 @@ int main(int argc, char** argv) {
       AddPlanners(app),                    AddBench(app, o.bench, argv0),
       AddBenchRun(app, o.bench_run, o.bench_run_seed), AddVoxelize(app, o.voxelize),
       AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate),
-      AddValidate(app, o.validate, argv0)};
+      AddValidate(app, o.validate, argv0), AddSimulate(app, o.simulate)};
   // Before parsing, so that a usage error still gets its error object.
   const bool json = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--json"; });
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"

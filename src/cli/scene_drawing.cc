@@ -76,6 +76,15 @@ void WriteSceneSvg(const deform::DeformationCostModel& model, const std::vector<
 void WriteSceneSvgOutlines(const grid::VoxelGrid<deform::DeformationVoxel>& env,
                            const std::vector<std::vector<Eigen::Vector3d>>& outlines_W,
                            const std::vector<Eigen::Vector3d>& path_W, const std::string& title, std::ostream& out) {
+  WriteSceneSvgTraces(env, outlines_W, path_W.empty() ? std::vector<std::vector<Eigen::Vector3d>>{}
+                                                      : std::vector<std::vector<Eigen::Vector3d>>{path_W},
+                      title, out);
+}
+
+void WriteSceneSvgTraces(const grid::VoxelGrid<deform::DeformationVoxel>& env,
+                         const std::vector<std::vector<Eigen::Vector3d>>& outlines_W,
+                         const std::vector<std::vector<Eigen::Vector3d>>& traces_W, const std::string& title,
+                         std::ostream& out) {
   const grid::GridGeometry& g = env.geometry();
   const Eigen::Vector3i n = g.dims();
   const double max_s = MaxFiniteSensitivity(env);
@@ -139,22 +148,30 @@ void WriteSceneSvgOutlines(const grid::VoxelGrid<deform::DeformationVoxel>& env,
       for (const Point2& p : hull) out << p.x() << ',' << p.y() << ' ';
       out << "\"/>\n";
     }
-    if (!path_W.empty()) {
-      out << "<polyline fill=\"none\" stroke=\"#0a3\" stroke-width=\"2\" points=\"";
-      for (const Eigen::Vector3d& x_W : path_W) {
+    // One trace: a bold path; many (particles): thin, translucent, each end a small dot.
+    const bool single = traces_W.size() == 1;
+    for (const std::vector<Eigen::Vector3d>& trace : traces_W) {
+      if (trace.empty()) continue;
+      out << "<polyline fill=\"none\" stroke=\"#0a3\" stroke-width=\"" << (single ? 2.0 : 0.8)
+          << "\" stroke-opacity=\"" << (single ? 1.0 : 0.5) << "\" points=\"";
+      for (const Eigen::Vector3d& x_W : trace) {
         const Point2 p = to_svg(x_W);
         out << p.x() << ',' << p.y() << ' ';
       }
       out << "\"/>\n";
-      const Point2 s = to_svg(path_W.front()), e = to_svg(path_W.back());
+      const Point2 e = to_svg(trace.back());
+      out << "<circle cx=\"" << e.x() << "\" cy=\"" << e.y() << "\" r=\"" << (single ? 4 : 2) << "\" fill=\"#c00\"/>\n";
+    }
+    if (!traces_W.empty() && !traces_W.front().empty()) {
+      const Point2 s = to_svg(traces_W.front().front());
       out << "<circle cx=\"" << s.x() << "\" cy=\"" << s.y() << "\" r=\"4\" fill=\"#0a3\"/>\n";
-      out << "<circle cx=\"" << e.x() << "\" cy=\"" << e.y() << "\" r=\"4\" fill=\"#c00\"/>\n";
     }
     out << "</g>\n";
   }
   out << "<text x=\"" << margin << "\" y=\"" << height - 8
-      << "\">grey: rigid, orange: soft (darker = more sensitive), blue: body outline, green: path (start "
-         "green dot, goal red dot)</text>\n</svg>\n";
+      << "\">grey: rigid, orange: soft (darker = more sensitive), blue: body outline, green: "
+      << (traces_W.size() > 1 ? "trajectories (start green dot, ends red dots)" : "path (start green dot, goal red dot)")
+      << "</text>\n</svg>\n";
 }
 
 void WriteScenePly(const deform::DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& path,

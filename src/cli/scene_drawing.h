@@ -27,6 +27,13 @@ void WriteSceneSvgOutlines(const grid::VoxelGrid<deform::DeformationVoxel>& envi
                            const std::vector<std::vector<Eigen::Vector3d>>& outlines_W,
                            const std::vector<Eigen::Vector3d>& path_W, const std::string& title, std::ostream& out);
 
+/// As WriteSceneSvgOutlines with several polylines (e.g. one trajectory per simulated particle):
+/// one trace is drawn bold, many thin and translucent, each with its end marked.
+void WriteSceneSvgTraces(const grid::VoxelGrid<deform::DeformationVoxel>& environment,
+                         const std::vector<std::vector<Eigen::Vector3d>>& outlines_W,
+                         const std::vector<std::vector<Eigen::Vector3d>>& traces_W, const std::string& title,
+                         std::ostream& out);
+
 /// ASCII PLY: one vertex per material environment cell (coloured as in the SVG), the path
 /// states (green) joined by edges, and the body's material points at a subset of path states.
 void WriteScenePly(const deform::DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& path,

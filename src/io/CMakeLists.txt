@@ -9,6 +9,7 @@ add_library(pliant_io
   input_file.cc
   scenario.cc
   scenario_problem.cc
+  scenario_simulation.cc
   xml_depth.cc)
 add_library(pliant::io ALIAS pliant_io)
 set_target_properties(pliant_io PROPERTIES EXPORT_NAME io OUTPUT_NAME pliant_io)

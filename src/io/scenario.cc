@@ -13,6 +13,8 @@
 #include <set>
 #include <sstream>
 
+#include <pliant/model/rigid_body_pose_map.h>
+
 #include "scenario_internal.h"
 
 namespace pliant::io {
@@ -285,10 +287,17 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
   const IniSection* body = ini.FindSection("pliant.body");
   if (body != nullptr && !robot) scenario->body = ReadBodySection(*body);
 
+  if (const IniSection* sim_section = ini.FindSection("pliant.sim")) {
+    if (robot) sim_section->Fail("is not supported in robot scenarios yet");
+    scenario->simulation = ReadScenarioSimulation(
+        *sim_section, model::RigidBodyPoseMap(scenario->problem.state_space).num_velocities(),
+        scenario->problem.threshold, std::filesystem::path(ini.name()).parent_path().string());
+  }
+
   // Every other [pliant.*] section, in file order: shapes, or an error naming what is known.
   for (const IniSection* s : ini.SectionsWithPrefix("pliant.")) {
     const std::string& name = s->name();
-    if (name == "pliant.grid" || StartsWith(name, kMaterialPrefix)) continue;
+    if (name == "pliant.grid" || name == "pliant.sim" || StartsWith(name, kMaterialPrefix)) continue;
     if (robot && name == "pliant.robot") continue;  // the caller's
     const bool body_section = name == "pliant.body" || StartsWith(name, "pliant.body.");
     const bool mesh_section = name == "pliant.mesh" || StartsWith(name, "pliant.mesh.");
@@ -313,7 +322,7 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
                                      "pliant.cylinder.NAME)"
                                    : "pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
                                      "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
-                                     "pliant.mesh.NODE)"),
+                                     "pliant.mesh.NODE, pliant.sim)"),
                         ini.name(), s->line());
     }
   }

@@ -2,6 +2,7 @@ add_library(pliant_ompl
   deformation_motion_validator.cc
   deformation_objectives.cc
   deformation_validity_checker.cc
+  contact_state_propagator.cc
   motion_sampler.cc
   objective_kind.cc
   path_report.cc

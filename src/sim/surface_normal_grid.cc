@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
+#include <vector>
 
 #include <pliant/core/error.h>
 
@@ -77,13 +79,109 @@ void SurfaceNormalGrid::AddBox(const Eigen::Isometry3d& X_WB, const Eigen::Vecto
         cell.from_box = true;
         for (int axis = 0; axis < 3; ++axis) {
           if (std::abs(p_B[axis]) < half_extents[axis] - band) continue;
-          const Eigen::Vector3d n_W = X_WB.linear().col(axis) * (p_B[axis] < 0.0 ? -1.0 : 1.0);
+          const double side = p_B[axis] < 0.0 ? -1.0 : 1.0;
+          const Eigen::Vector3d n_W = X_WB.linear().col(axis) * side;
+          // A face is a surface only where free space lies beyond it: not on the grid's
+          // boundary, not against other material (a wall box inside a fill, a carved box's rim).
+          Eigen::Vector3d on_face_B = p_B;
+          on_face_B[axis] = side * half_extents[axis];
+          const std::optional<grid::GridIndex> beyond = g.WorldToIndex(X_WB * on_face_B + 0.5 * g.resolution() * n_W);
+          if (!beyond || !(sdf_->distances().at(*beyond) > 0.0f)) continue;
           cell.normals[cell.count] = n_W.cast<float>();
           cell.entries[cell.count] = (-n_W).cast<float>();
           ++cell.count;
         }
         if (cell.count > 0) cells_[static_cast<std::size_t>(slot)] = cell;
       }
+}
+
+namespace {
+
+// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, §5.1.5).
+Eigen::Vector3d ClosestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                       const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+}  // namespace
+
+void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
+  model::ValidateTriangleMesh(mesh_W, "SurfaceNormalGrid::AddTriangles");
+  const grid::GridGeometry& g = geometry();
+  const double band = 1.5 * g.resolution();
+  // Per touched cell: (distance, normal) of the nearest triangles, at most three distinct normals.
+  struct Near {
+    double distance;
+    Eigen::Vector3d normal;
+  };
+  std::unordered_map<std::int32_t, std::vector<Near>> near;  // by slot; meshes touch few cells
+  for (std::size_t t = 0; t < mesh_W.num_triangles(); ++t) {
+    Eigen::Vector3d a, b, c;
+    model::TriangleCorners(mesh_W, t, &a, &b, &c);
+    const Eigen::Vector3d cross = (b - a).cross(c - a);
+    if (!(cross.norm() > 1e-12 * (b - a).squaredNorm() + 1e-300)) continue;  // degenerate
+    const Eigen::Vector3d normal = cross.normalized();
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Eigen::Vector3d& v : {a, b, c}) {
+      const Eigen::Vector3d v_G = g.X_GW() * v / g.resolution();
+      lo = lo.cwiseMin(v_G);
+      hi = hi.cwiseMax(v_G);
+    }
+    grid::GridIndex first, last;
+    bool outside = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double from = std::floor(lo[axis] - 1.5), to = std::ceil(hi[axis] + 1.5);
+      if (to < 0.0 || from > g.dims()[axis] - 1.0) outside = true;
+      first[axis] = static_cast<int>(std::clamp(from, 0.0, g.dims()[axis] - 1.0));
+      last[axis] = static_cast<int>(std::clamp(to, 0.0, g.dims()[axis] - 1.0));
+    }
+    if (outside) continue;
+    for (int k = first.z(); k <= last.z(); ++k)
+      for (int j = first.y(); j <= last.y(); ++j)
+        for (int i = first.x(); i <= last.x(); ++i) {
+          const grid::GridIndex cell(i, j, k);
+          const std::int32_t slot = slot_[static_cast<std::size_t>(g.LinearIndex(cell))];
+          if (slot < 0) continue;
+          const Eigen::Vector3d centre = g.CellCenter(cell);
+          const double distance = (ClosestPointOnTriangle(centre, a, b, c) - centre).norm();
+          if (distance > band) continue;
+          std::vector<Near>& list = near[slot];
+          auto same = std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
+          if (same != list.end()) {
+            same->distance = std::min(same->distance, distance);
+            continue;
+          }
+          list.push_back(Near{distance, normal});
+        }
+  }
+  for (auto& [slot, list] : near) {
+    std::sort(list.begin(), list.end(), [](const Near& x, const Near& y) { return x.distance < y.distance; });
+    CellNormals cell;
+    cell.from_box = true;
+    for (const Near& n : list) {
+      if (cell.count == 3) break;
+      cell.normals[cell.count] = n.normal.cast<float>();
+      cell.entries[cell.count] = (-n.normal).cast<float>();
+      ++cell.count;
+    }
+    cells_[static_cast<std::size_t>(slot)] = cell;
+  }
 }
 
 const CellNormals* SurfaceNormalGrid::Cell(const grid::GridIndex& index) const {

@@ -235,6 +235,48 @@ TEST_P(CostModelConformance, DisplacementBoundsEveryBodyPoint) {
   }
 }
 
+TEST_P(CostModelConformance, DifferenceInvertsIntegrateAndPointJacobiansAreDerivatives) {
+  const model::CostModel& m = model();
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  int checked_points = 0;
+  for (const Eigen::VectorXd& q : Configurations(12)) {
+    Eigen::VectorXd v(m.num_velocities());
+    for (int k = 0; k < v.size(); ++k) v[k] = 0.05 * normal(rng);
+    const Eigen::VectorXd q2 = m.Integrate(q, v);
+    EXPECT_TRUE(m.Difference(q, q2).isApprox(v, 1e-9)) << m.Difference(q, q2).transpose() << " vs " << v.transpose();
+    EXPECT_NEAR(m.Distance(q, q2), m.Distance(q2, q), 1e-9);
+    EXPECT_GT(m.Distance(q, q2), 0.0);
+    EXPECT_NEAR(m.Distance(q, q), 0.0, 1e-7);
+    const std::vector<Eigen::Isometry3d> poses = m.BodyPoses(q);
+    for (int b = 0; b < m.num_bodies(); ++b) {
+      const deform::DeformationCostModel* bm = m.body_model(b);
+      if (bm == nullptr) continue;
+      for (int i = 0; i < bm->body().size(); i += std::max(1, bm->body().size() / 3)) {
+        const Eigen::Vector3d p_B = bm->body().point(i), p_W = poses[b] * p_B;
+        const Eigen::Matrix3Xd J = m.PointJacobian(q, poses, b, p_W);
+        ASSERT_EQ(J.cols(), m.num_velocities());
+        for (int k = 0; k < m.num_velocities(); ++k) {
+          const double h = 1e-6;
+          Eigen::VectorXd e = Eigen::VectorXd::Zero(m.num_velocities());
+          e[k] = h;
+          const Eigen::Vector3d plus = m.BodyPoses(m.Integrate(q, e))[b] * p_B;
+          const Eigen::Vector3d minus = m.BodyPoses(m.Integrate(q, -e))[b] * p_B;
+          EXPECT_TRUE(((plus - minus) / (2 * h) - J.col(k)).norm() <= 1e-5 * (1.0 + J.col(k).norm()))
+              << "body " << b << " point " << i << " axis " << k << ": " << ((plus - minus) / (2 * h)).transpose()
+              << " vs " << J.col(k).transpose();
+        }
+        ++checked_points;
+      }
+    }
+  }
+  EXPECT_GT(checked_points, 0);
+  const Eigen::VectorXd q = Configurations(1).front();
+  EXPECT_THROW(m.PointJacobian(q, m.BodyPoses(q), m.num_bodies(), Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(m.PointJacobian(q, {}, 0, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(m.Difference(q, Eigen::VectorXd::Zero(m.num_positions() + 1)), std::invalid_argument);
+}
+
 TEST_P(CostModelConformance, LargeClearanceMeansNoCost) {
   const model::CostModel& m = model();
   const double margin = 2.0 * std::sqrt(3.0) * m.resolution();

@@ -4,6 +4,7 @@
 #include <pliant/core/random.h>
 
 #include <cstdint>
+#include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -56,6 +57,14 @@ TEST(Rng, DrawsStayInTheirRanges) {
   }
   EXPECT_TRUE(saw_lo && saw_hi) << "UniformInt is inclusive at both ends";
   EXPECT_NEAR(sum / n, 3.0, 0.01);  // 10 standard errors
+}
+
+TEST(Rng, DerivedSeedsDependOnSeedAndIndexOnly) {
+  EXPECT_EQ(DeriveSeed(7, 3), DeriveSeed(7, 3));
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t seed : {0ULL, 1ULL, 7ULL})
+    for (std::uint64_t i = 0; i < 100; ++i) seen.insert(DeriveSeed(seed, i));
+  EXPECT_EQ(seen.size(), 300u) << "children of nearby seeds and indices collide";
 }
 
 TEST(Rng, ChildSeedsAreReproducible) {

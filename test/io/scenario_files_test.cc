@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <fstream>
 #include <random>
@@ -149,6 +150,61 @@ TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
   const Scenario unpadded = LoadScenario(ScenarioFile("cube_wall_thesis.cfg"), {"pliant.grid:padding=0"});
   EXPECT_EQ(max_cost_along_line(unpadded, 0.165, 0.245), std::optional<double>(32.0));
   EXPECT_EQ(max_cost_along_line(unpadded, 0.325, 0.245), std::optional<double>(32.0));
+}
+
+// The simulator scenes of research/algorithms.md §3.8, cell for cell: `filled(centre)` is the
+// original builder's predicate on a cell centre (free regions are half-open intervals (a, b]).
+void ExpectCells(const std::string& file, const Eigen::Vector3i& dims,
+                 const std::function<bool(const Eigen::Vector3d&)>& filled) {
+  const Scenario scenario = LoadScenario(ScenarioFile(file));
+  const auto environment = BuildEnvironment(scenario);
+  const grid::GridGeometry& g = environment->geometry();
+  ASSERT_EQ(g.dims(), dims) << file;
+  ASSERT_EQ(g.resolution(), 0.125) << file;
+  int differing = 0;
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    const Eigen::Vector3d c = g.CellCenter(g.IndexOf(i));
+    const bool material = (*environment)[i].is_material();
+    if (material == filled(c)) continue;
+    if (++differing <= 5) ADD_FAILURE() << file << ": cell " << g.IndexOf(i).transpose() << " at " << c.transpose();
+  }
+  EXPECT_EQ(differing, 0) << file;
+}
+
+bool In(double v, double a, double b) { return v > a && v <= b; }
+
+TEST(ScenarioFiles, SimulatorScenesAreTheOriginalBuildersCellForCell) {
+  const auto maze_free = [](const Eigen::Vector3d& c) {
+    return (In(c.x(), 0.5, 3) && In(c.y(), 0.5, 9.5)) || (In(c.x(), 3.5, 6.5) && In(c.y(), 0.5, 9.5)) ||
+           (In(c.x(), 7, 9.5) && In(c.y(), 0.5, 9.5)) || (In(c.x(), 0.5, 9.5) && In(c.y(), 7, 9)) ||
+           (In(c.x(), 0.5, 9.5) && In(c.y(), 1, 3));
+  };
+  ExpectCells("se2_maze.cfg", {80, 80, 8}, [&](const Eigen::Vector3d& c) { return !maze_free(c); });
+  ExpectCells("se2_maze_blocked.cfg", {80, 80, 8}, [&](const Eigen::Vector3d& c) {
+    return !maze_free(c) || (In(c.x(), 7, 9.5) && In(c.y(), 4.75, 5.25));
+  });
+  ExpectCells("peg_in_hole.cfg", {112, 112, 112}, [](const Eigen::Vector3d& c) {
+    const bool interior = In(c.x(), 0, 10) && In(c.y(), 0, 10) && In(c.z(), 0, 10);
+    const bool hole = In(c.x(), 2, 2.5) && In(c.y(), 2, 2.5) && In(c.z(), 0.125, 3);
+    return !interior || (c.z() <= 3 && !hole);
+  });
+  // The robots: the maze's L (2 arms of 4 x 14 points, 8 layers, sharing a 4 x 4 corner) and the
+  // peg (4 x 4 x 8), both rigid; at the goals the peg's footprint is the hole's 4 x 4 cells.
+  EXPECT_EQ(BuildBody(LoadScenario(ScenarioFile("se2_maze.cfg")))->size(), (2 * 4 * 14 - 16) * 8);
+  const Scenario peg = LoadScenario(ScenarioFile("peg_in_hole.cfg"));
+  const auto body = BuildBody(peg);
+  ASSERT_EQ(body->size(), 4 * 4 * 8);
+  const deform::DeformationCostModel model(BuildEnvironment(peg), body);
+  const Eigen::Isometry3d goal = peg.problem.goal.ToIsometry();
+  EXPECT_TRUE(model.IsFeasible(goal));
+  EXPECT_EQ(model.EvaluateState(goal).cost, 0.0);
+  for (const Eigen::Vector3d& shift : {Eigen::Vector3d(0.125, 0, 0), Eigen::Vector3d(0, -0.125, 0)})
+    EXPECT_FALSE(model.IsFeasible(Eigen::Isometry3d(Eigen::Translation3d(shift)) * goal))
+        << "one cell sideways in the hole collides";
+  for (int i = 0; i < body->size(); ++i) {
+    const Eigen::Vector3d p = goal * body->point(i);
+    EXPECT_TRUE(In(p.x(), 2, 2.5) && In(p.y(), 2, 2.5) && p.z() > 0.125) << p.transpose();
+  }
 }
 
 TEST(ScenarioFiles, MultiCostHasTheStoredLayout) {

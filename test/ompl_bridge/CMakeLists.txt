@@ -27,3 +27,6 @@ pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS plia
 
 # Exact rigid checks of articulated robots (self-collision, rigid shapes) through the checker.
 pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS pliant::app)
+
+# The simulator as OMPL's control seam (reads the peg_in_hole scenario through pliant::io).
+pliant_add_test(ompl_bridge_contact_state_propagator_test contact_state_propagator_test.cc LIBS pliant::app)

@@ -109,6 +109,57 @@ TEST(SurfaceNormalGrid, SdfNormalsPointOutwardOnASphere) {
   EXPECT_GT(checked, 100);
 }
 
+// A floor across the whole grid (z < 0.5): its x, y and bottom faces lie on the grid's boundary
+// and are not surfaces; only the top face is. A wall box standing inside the floor adds nothing
+// where it meets the floor.
+TEST(SurfaceNormalGrid, FacesOnTheGridBoundaryOrAgainstMaterialAreNotSurfaces) {
+  const auto floor = [](const Eigen::Vector3d& p) { return p.z() < 0.5 || (p.x() > 0.8 && p.x() < 1.2); };
+  SurfaceNormalGrid normals(Field(floor));
+  normals.AddBox(Eigen::Isometry3d(Eigen::Translation3d(1.0, 1.0, 0.25)), Eigen::Vector3d(1.0, 1.0, 0.25));
+  normals.AddBox(Eigen::Isometry3d(Eigen::Translation3d(1.0, 1.0, 1.0)), Eigen::Vector3d(0.2, 1.0, 1.0));
+  const grid::GridGeometry& g = normals.geometry();
+  // Top layer of the floor at the grid's x = 0 edge: the top normal only.
+  const CellNormals* edge = normals.Cell(*g.WorldToIndex(Eigen::Vector3d(0.05, 0.5, 0.45)));
+  ASSERT_NE(edge, nullptr);
+  ASSERT_EQ(edge->count, 1);
+  EXPECT_TRUE(edge->normals[0].isApprox(Eigen::Vector3f::UnitZ()));
+  // The floor's bottom layer touches no free space: the SDF pass's normal, no box normal.
+  const CellNormals* bottom = normals.Cell(*g.WorldToIndex(Eigen::Vector3d(0.5, 0.5, 0.05)));
+  ASSERT_NE(bottom, nullptr);
+  EXPECT_FALSE(bottom->from_box);
+  // The wall's side just above the floor: its −x face, not the floor's or its own bottom face.
+  EXPECT_TRUE(normals.Lookup(Eigen::Vector3d(0.85, 1.0, 0.55), Eigen::Vector3d(1, 0, -1))
+                  ->isApprox(-Eigen::Vector3d::UnitX()));
+}
+
+// A mesh of a box's top face and one side: cells near each get that triangle's normal, a cell
+// near both (the edge) gets both, the lookup picks by motion, far cells keep the SDF normal.
+TEST(SurfaceNormalGrid, MeshTrianglesGiveTheirNormals) {
+  const Eigen::Isometry3d X_WB = Eigen::Isometry3d(Eigen::Translation3d(kCentre));
+  SurfaceNormalGrid normals(Field([&](const Eigen::Vector3d& p) { return InBox(X_WB.inverse(), p); }));
+  const Eigen::Vector3d lo = kCentre - kHalf, hi = kCentre + kHalf;
+  model::TriangleMesh mesh;
+  mesh.vertices = {{lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()}, {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()},
+                   {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3},   // top, +z
+                    {1, 4, 5}, {1, 5, 2}};  // +x side
+  normals.AddTriangles(mesh);
+  const grid::GridGeometry& g = normals.geometry();
+  const CellNormals* top = normals.Cell(*g.WorldToIndex(kCentre + Eigen::Vector3d(0.0, 0.0, 0.25)));
+  ASSERT_NE(top, nullptr);
+  ASSERT_EQ(top->count, 1);
+  EXPECT_TRUE(top->normals[0].isApprox(Eigen::Vector3f::UnitZ()));
+  const Eigen::Vector3d edge_p = kCentre + Eigen::Vector3d(0.45, 0.0, 0.25);
+  ASSERT_EQ(normals.Cell(*g.WorldToIndex(edge_p))->count, 2);
+  EXPECT_TRUE(normals.Lookup(edge_p, Eigen::Vector3d(-1, 0, 0))->isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(normals.Lookup(edge_p, Eigen::Vector3d(0, 0, -1))->isApprox(Eigen::Vector3d::UnitZ()));
+  EXPECT_FALSE(normals.Cell(*g.WorldToIndex(kCentre + Eigen::Vector3d(-0.45, 0.0, -0.25)))->from_box);
+  model::TriangleMesh bad;
+  bad.vertices = {{0, 0, 0}};
+  bad.triangles = {{0, 0, 1}};
+  PLIANT_EXPECT_INVALID_ARGUMENT(normals.AddTriangles(bad), "refers to vertex 1");
+}
+
 TEST(SurfaceNormalGrid, BadInputsAreClearErrors) {
   PLIANT_EXPECT_INVALID_ARGUMENT(SurfaceNormalGrid(nullptr), "the SDF is null");
   SurfaceNormalGrid normals(Field([](const Eigen::Vector3d&) { return false; }));

@@ -68,6 +68,16 @@ class HybridCostModel final : public model::CostModel {
   }
   deform::PathCost DoEvaluatePathCost(const std::vector<Eigen::VectorXd>& path, deform::PathCostVariant variant,
                                       bool charge_first_state) const override;
+  Eigen::VectorXd DoDifference(const model::ConfigurationRef& qa, const model::ConfigurationRef& qb) const override {
+    return soft_->Difference(qa, qb);
+  }
+  double DoDistance(const model::ConfigurationRef& qa, const model::ConfigurationRef& qb) const override {
+    return soft_->Distance(qa, qb);
+  }
+  Eigen::Matrix3Xd DoPointJacobian(const model::ConfigurationRef& q, const std::vector<Eigen::Isometry3d>& poses,
+                                   int body, const Eigen::Vector3d& p_W) const override {
+    return soft_->PointJacobian(q, poses, body, p_W);
+  }
 
   std::shared_ptr<const model::CostModel> soft_;
   std::shared_ptr<const MeshCollisionChecker> mesh_;

@@ -32,4 +32,14 @@ class Rng final {
   std::mt19937_64 engine_;
 };
 
+/// Seed of the `index`-th child of `seed` (SplitMix64 of the pair): children of one seed are
+/// independent of how the work is split, so per-item generators (one per particle) give the
+/// same draws for any thread count.
+inline std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (index + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 }  // namespace pliant::core

@@ -125,6 +125,8 @@ class DeformationCostModel final {
   const PointBody& body() const { return *body_; }
   /// Signed distance field of the environment's material.
   const grid::SignedDistanceField& sdf() const { return *sdf_; }
+  /// Shared pointer to it (for layers that keep the field, e.g. the simulator's normals).
+  const std::shared_ptr<const grid::SignedDistanceField>& sdf_ptr() const { return sdf_; }
   /// Parameters.
   const DeformationCostModelParams& params() const { return params_; }
   /// Material assumed outside the grid under the current policy (Empty for kFree and

@@ -21,6 +21,7 @@
 #include <pliant/grid/grid_geometry.h>
 #include <pliant/grid/voxel_grid.h>
 #include <pliant/io/ini_file.h>
+#include <pliant/io/scenario_simulation.h>
 #include <pliant/model/rigid_body_space.h>
 #include <pliant/model/triangle_mesh.h>
 
@@ -124,6 +125,7 @@ struct Scenario {
   std::vector<deform::MaterialShape> environment_shapes;  ///< World-frame shapes in file order.
   std::optional<ScenarioBody> body;                 ///< Absent only with a `robot` mesh.
   std::optional<ScenarioMeshes> meshes;             ///< Present iff `robot` or `world` is given.
+  std::optional<ScenarioSimulation> simulation;     ///< `[pliant.sim]`, if present.
 };
 
 /// The meshes of a scenario, loaded (scenario_meshes.cc).

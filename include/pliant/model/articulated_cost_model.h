@@ -153,6 +153,19 @@ class ArticulatedCostModel final : public CostModel {
     return ComputeCostGradient(data);
   }
   Eigen::VectorXd DoIntegrate(const ConfigurationRef& q, const ConfigurationRef& v) const override { return q + v; }
+  Eigen::VectorXd DoDifference(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
+    Eigen::VectorXd v = qb - qa;
+    for (int k = 0; k < v.size(); ++k)
+      if (continuous_[static_cast<std::size_t>(k)]) v[k] = std::remainder(v[k], 2.0 * M_PI);  // the shorter arc
+    return v;
+  }
+  double DoDistance(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
+    return DoDifference(qa, qb).norm();
+  }
+  Eigen::Matrix3Xd DoPointJacobian(const ConfigurationRef&, const std::vector<Eigen::Isometry3d>& poses, int body,
+                                   const Eigen::Vector3d& p_W) const override {
+    return internal::PointJacobianAt(*tree_, poses, body, p_W);
+  }
   double DoDisplacementBound(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
     double bound = 0.0;
     for (int k = 0; k < qa.size(); ++k) {

@@ -117,6 +117,43 @@ class CostModel {
     return DoIntegrate(q, v);
   }
 
+  /// qb ⊖ qa: the tangent v with Integrate(qa, v) = qb along the shortest geodesic (rigid
+  /// bodies: the translation difference and the world-frame rotation vector of R_b·R_aᵀ, angle
+  /// in [0, π]; arms: qb − qa, the shorter arc for continuous joints). The compliant
+  /// controller's error and the simulator's interpolation use it.
+  Eigen::VectorXd Difference(const ConfigurationRef& qa, const ConfigurationRef& qb) const {
+    CheckConfiguration(qa, "Difference");
+    CheckConfiguration(qb, "Difference");
+    return DoDifference(qa, qb);
+  }
+
+  /// Configuration distance of the simulator and the belief-space planner (thesis App. B;
+  /// research notes §4.2): R^3 |Δt|; SE(2) |Δxy| + |Δθ|; SE(3) |Δt| + the rotation angle; arms
+  /// the Euclidean norm of Difference (joint distance). Symmetric, zero iff the configurations
+  /// coincide (up to the SE(3) quaternion's sign).
+  double Distance(const ConfigurationRef& qa, const ConfigurationRef& qb) const {
+    CheckConfiguration(qa, "Distance");
+    CheckConfiguration(qb, "Distance");
+    return DoDistance(qa, qb);
+  }
+
+  /// The 3 × num_velocities() translational Jacobian ∂p_W/∂v of a point fixed in body `body`
+  /// that lies at p_W when the bodies are at `poses` = BodyPoses(q): a tangent step v moves the
+  /// point by J·v to first order (rigid bodies: [I | −[p_W − o]×] for a world-frame twist about
+  /// the body origin o, SE(2) its x, y, ωz columns; arms model::PointJacobian). The contact
+  /// resolver of the simulator stacks these (App. B, §B.4).
+  /// @throws std::invalid_argument for a bad body index or poses of the wrong count.
+  Eigen::Matrix3Xd PointJacobian(const ConfigurationRef& q, const std::vector<Eigen::Isometry3d>& poses, int body,
+                                 const Eigen::Vector3d& p_W) const {
+    CheckConfiguration(q, "PointJacobian");
+    PLIANT_THROW_UNLESS(body >= 0 && body < num_bodies(),
+                        "CostModel::PointJacobian: body " << body << " outside [0, " << num_bodies() << ")");
+    PLIANT_THROW_UNLESS(static_cast<int>(poses.size()) == num_bodies(), "CostModel::PointJacobian: "
+                                                                            << poses.size() << " poses for "
+                                                                            << num_bodies() << " bodies");
+    return DoPointJacobian(q, poses, body, p_W);
+  }
+
   /// Upper bound (metres) on how far any body point moves along the geodesic interpolation
   /// from qa to qb (linear translation, shortest-arc rotation, linear joints, shortest arc of
   /// continuous joints: what OMPL's state spaces interpolate). Motion checks split a motion
@@ -151,6 +188,10 @@ class CostModel {
   virtual Eigen::VectorXd DoComputeCostGradient(const ConfigurationRef& q) const = 0;
   virtual Eigen::VectorXd DoIntegrate(const ConfigurationRef& q, const ConfigurationRef& v) const = 0;
   virtual double DoDisplacementBound(const ConfigurationRef& qa, const ConfigurationRef& qb) const = 0;
+  virtual Eigen::VectorXd DoDifference(const ConfigurationRef& qa, const ConfigurationRef& qb) const = 0;
+  virtual double DoDistance(const ConfigurationRef& qa, const ConfigurationRef& qb) const = 0;
+  virtual Eigen::Matrix3Xd DoPointJacobian(const ConfigurationRef& q, const std::vector<Eigen::Isometry3d>& poses,
+                                           int body, const Eigen::Vector3d& p_W) const = 0;
   /// Default: every body with points at its pose, summed, stopping at the first infeasible one.
   virtual deform::StateCost DoEvaluateState(const ConfigurationRef& q) const;
   /// Default: the smallest DeformationCostModel::Clearance over the bodies.

@@ -104,6 +104,26 @@ inline void AddLinkWrench(const KinematicTree& tree, const KinematicData& data, 
 
 }  // namespace internal
 
+namespace internal {
+
+/// PointJacobian for link poses X_WL (as ForwardKinematics fills them) and a world point p_W.
+inline Eigen::Matrix3Xd PointJacobianAt(const KinematicTree& tree, const std::vector<Eigen::Isometry3d>& X_WL,
+                                        int link, const Eigen::Vector3d& p_W) {
+  Eigen::Matrix3Xd J = Eigen::Matrix3Xd::Zero(3, tree.num_positions());
+  for (int j = tree.link(link).parent_joint; j >= 0; j = tree.link(tree.joint(j).parent_link).parent_joint) {
+    const Joint& joint = tree.joint(j);
+    if (joint.q_index < 0) continue;
+    const Eigen::Isometry3d& X_WC = X_WL[static_cast<std::size_t>(joint.child_link)];
+    const Eigen::Vector3d a_W = X_WC.linear() * joint.axis;
+    const Eigen::Vector3d column =
+        joint.type == JointType::kPrismatic ? a_W : Eigen::Vector3d(a_W.cross(p_W - X_WC.translation()));
+    J.col(joint.q_index) += joint.mimic_multiplier * column;
+  }
+  return J;
+}
+
+}  // namespace internal
+
 /// The 3 × n translational Jacobian ∂p_W/∂q of a point p_L fixed in `link`, at the
 /// configuration of the last ForwardKinematics call: column k collects, for each moving
 /// ancestor joint with coordinate k, a × (p_W − o) (revolute, continuous) or a (prismatic),
@@ -112,18 +132,7 @@ inline void AddLinkWrench(const KinematicTree& tree, const KinematicData& data, 
 inline Eigen::Matrix3Xd PointJacobian(const KinematicTree& tree, const KinematicData& data, int link,
                                       const Eigen::Vector3d& p_L) {
   internal::CheckLinkQuery(tree, data, link, "PointJacobian");
-  Eigen::Matrix3Xd J = Eigen::Matrix3Xd::Zero(3, tree.num_positions());
-  const Eigen::Vector3d p_W = data.X_WL[link] * p_L;
-  for (int j = tree.link(link).parent_joint; j >= 0; j = tree.link(tree.joint(j).parent_link).parent_joint) {
-    const Joint& joint = tree.joint(j);
-    if (joint.q_index < 0) continue;
-    const Eigen::Isometry3d& X_WC = data.X_WL[joint.child_link];
-    const Eigen::Vector3d a_W = X_WC.linear() * joint.axis;
-    const Eigen::Vector3d column =
-        joint.type == JointType::kPrismatic ? a_W : Eigen::Vector3d(a_W.cross(p_W - X_WC.translation()));
-    J.col(joint.q_index) += joint.mimic_multiplier * column;
-  }
-  return J;
+  return internal::PointJacobianAt(tree, data.X_WL, link, data.X_WL[static_cast<std::size_t>(link)] * p_L);
 }
 
 /// A workspace cost gradient at a point fixed in a link: one term of Eq. 3.2.

@@ -56,6 +56,16 @@ class RigidBodyCostModel final : public CostModel {
   Eigen::VectorXd DoIntegrate(const ConfigurationRef& q, const ConfigurationRef& v) const override {
     return map_.Integrate(q, v);
   }
+  Eigen::VectorXd DoDifference(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
+    return map_.Difference(qa, qb);
+  }
+  double DoDistance(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {
+    return map_.Distance(qa, qb);
+  }
+  Eigen::Matrix3Xd DoPointJacobian(const ConfigurationRef&, const std::vector<Eigen::Isometry3d>& poses, int,
+                                   const Eigen::Vector3d& p_W) const override {
+    return map_.PointJacobian(poses[0].translation(), p_W);
+  }
   /// |Δt| + |Δθ|·radius: along linear translation and shortest-arc rotation about the body
   /// origin a point at distance r from the origin moves at most |Δt| + |Δθ|·r.
   double DoDisplacementBound(const ConfigurationRef& qa, const ConfigurationRef& qb) const override {

@@ -139,6 +139,59 @@ class RigidBodyPoseMap final {
     return q;
   }
 
+  /// qb ⊖ qa, the inverse of Integrate: translation difference; SE(2) yaw difference wrapped
+  /// into [−π, π]; SE(3) the world-frame rotation vector of R_b·R_aᵀ (angle in [0, π]).
+  Eigen::VectorXd Difference(const Eigen::Ref<const Eigen::VectorXd>& qa,
+                             const Eigen::Ref<const Eigen::VectorXd>& qb) const {
+    switch (space_) {
+      case RigidBodySpace::kTranslation3:
+        return qb - qa;
+      case RigidBodySpace::kSE2: {
+        Eigen::VectorXd v = qb - qa;
+        v[2] = std::remainder(v[2], 2.0 * kPi);
+        return v;
+      }
+      case RigidBodySpace::kSE3: {
+        const Eigen::Isometry3d Xa = ToPose(qa), Xb = ToPose(qb);
+        Eigen::VectorXd v(6);
+        v.head<3>() = Xb.translation() - Xa.translation();
+        const Eigen::AngleAxisd r(Eigen::Matrix3d(Xb.linear() * Xa.linear().transpose()));  // angle in [0, π]
+        v.tail<3>() = r.angle() * r.axis();
+        return v;
+      }
+    }
+    return qb - qa;
+  }
+
+  /// |Δt| + RotationAngle (R^3: |Δt|; SE(2): |Δxy| + |Δθ|).
+  double Distance(const Eigen::Ref<const Eigen::VectorXd>& qa, const Eigen::Ref<const Eigen::VectorXd>& qb) const {
+    const int n = space_ == RigidBodySpace::kSE2 ? 2 : 3;
+    return (qb.head(n) - qa.head(n)).norm() + RotationAngle(qa, qb);
+  }
+
+  /// ∂p_W/∂v of a body point at p_W when the body origin is at o_W (see CostModel::PointJacobian).
+  Eigen::Matrix3Xd PointJacobian(const Eigen::Vector3d& o_W, const Eigen::Vector3d& p_W) const {
+    Eigen::Matrix3Xd J = Eigen::Matrix3Xd::Zero(3, num_velocities());
+    const Eigen::Vector3d r = p_W - o_W;
+    switch (space_) {
+      case RigidBodySpace::kTranslation3:
+        J.leftCols<3>().setIdentity();
+        break;
+      case RigidBodySpace::kSE2:
+        J(0, 0) = 1.0;
+        J(1, 1) = 1.0;
+        J.col(2) = Eigen::Vector3d(-r.y(), r.x(), 0.0);  // ẑ × r
+        break;
+      case RigidBodySpace::kSE3:
+        J.leftCols<3>().setIdentity();
+        J.col(3) = Eigen::Vector3d(0.0, -r.z(), r.y());  // x̂ × r
+        J.col(4) = Eigen::Vector3d(r.z(), 0.0, -r.x());  // ŷ × r
+        J.col(5) = Eigen::Vector3d(-r.y(), r.x(), 0.0);  // ẑ × r
+        break;
+    }
+    return J;
+  }
+
   /// The components of a world-frame spatial gradient (∂/∂t, ∂/∂ω about the body origin) that
   /// this space moves along: R^3 the translation, SE(2) (∂x, ∂y, ∂ωz), SE(3) all six.
   Eigen::VectorXd ToTangent(const deform::SpatialGradient& g) const {

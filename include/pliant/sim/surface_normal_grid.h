@@ -11,7 +11,11 @@
 ///  2. AddBox() overwrites, for an oriented box obstacle, every filled cell whose centre lies in
 ///     the box within 1.5 cells of its surface with the exact normals of the faces it is near:
 ///     one for a face cell, two for an edge cell, three for a corner cell, each paired with the
-///     entry direction −normal (the motion that enters through that face).
+///     entry direction −normal (the motion that enters through that face). Unlike the original,
+///     a face counts only where free space lies half a cell beyond it, so faces on the grid's
+///     boundary or against other material (a box inside a filled region, the rim of a carved
+///     hole) keep the SDF normal: a filled maze's floor and ceiling are not surfaces.
+/// Mesh obstacles get their triangles' normals (AddTriangles).
 /// Lookup(p, motion) returns, for the cell of p, the stored normal whose entry direction has the
 /// largest dot product with the motion (a point entering an edge region from the side gets the
 /// side's normal); a cell with only the SDF normal returns it whatever the motion.
@@ -29,6 +33,7 @@
 #include <Eigen/Geometry>
 
 #include <pliant/grid/signed_distance_field.h>
+#include <pliant/model/triangle_mesh.h>
 
 namespace pliant::sim {
 
@@ -39,7 +44,7 @@ struct CellNormals {
   /// Entry directions (−normal) of box normals.
   std::array<Eigen::Vector3f, 3> entries{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
   std::uint8_t count = 0;                  ///< Normals stored (0–3).
-  bool from_box = false;                   ///< Set by AddBox (entries are meaningful).
+  bool from_box = false;                   ///< Set by AddBox or AddTriangles (entries are meaningful).
 };
 
 /// Normals of the filled cells of an SDF's grid (see the file comment).
@@ -51,6 +56,15 @@ class SurfaceNormalGrid final {
   /// Pass 2 for a box obstacle with pose X_WB and half extents (> 0, finite, metres).
   /// @throws std::invalid_argument for bad half extents or a non-finite pose.
   void AddBox(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half_extents);
+
+  /// Pass 2 for a mesh obstacle (world frame, outward = counter-clockwise seen from outside):
+  /// every filled cell whose centre lies within 1.5 cells of a triangle gets that triangle's
+  /// normal (up to three distinct normals per cell, the nearest triangles first, each with
+  /// entry direction −normal), replacing what the cell had. Degenerate triangles are skipped.
+  /// A mesh's faces are surfaces by definition, so the box pass's "free space beyond" test does
+  /// not apply: an inward-wound mesh gives inward normals.
+  /// @throws std::invalid_argument for an invalid mesh (model::ValidateTriangleMesh).
+  void AddTriangles(const model::TriangleMesh& mesh_W);
 
   /// The normal to push a point at p_W out along when it moves along `motion_W` (any length;
   /// zero: the first stored normal). nullopt for a free cell, a point outside the grid, or a
