@@ -77,26 +77,60 @@ double Rate(Command&& command, double seconds) {
 
 // ------------------------------------------------------------------------------ Bullet peg
 
-/// The peg_in_hole block, its hole and the 2-unit border as static boxes, and the peg as a
-/// dynamic frictionless box driven by velocity commands.
+/// An axis-aligned static box.
+struct StaticBox {
+  Eigen::Vector3d lo, hi;
+};
+
+/// peg_in_hole as Bullet's best case: the 2-unit border, the block around the hole and the
+/// hole's floor as 11 analytic boxes.
+std::vector<StaticBox> AnalyticBoxes() {
+  return {{{-2, -2, -2}, {0, 12, 12}},  {{10, -2, -2}, {12, 12, 12}}, {{0, -2, -2}, {10, 0, 12}},
+          {{0, 10, -2}, {10, 12, 12}},  {{0, 0, -2}, {10, 10, 0}},    {{0, 0, 10}, {10, 10, 12}},
+          {{0, 0, 0}, {2, 10, 3}},      {{2.5, 0, 0}, {10, 10, 3}},   {{2, 0, 0}, {2.5, 2, 3}},
+          {{2, 2.5, 0}, {2.5, 10, 3}}, {{2, 2, 0}, {2.5, 2.5, 0.125}}};
+}
+
+/// The same scene as our simulator reads it: one box per material cell of the grid that has a
+/// free face neighbour (the cells a point can touch).
+std::vector<StaticBox> SurfaceVoxelBoxes(const grid::VoxelGrid<deform::DeformationVoxel>& environment) {
+  const grid::GridGeometry& g = environment.geometry();
+  std::vector<StaticBox> boxes;
+  const Eigen::Vector3d half = Eigen::Vector3d::Constant(0.5 * g.resolution());
+  for (std::int64_t linear = 0; linear < g.num_cells(); ++linear) {
+    if (!environment[linear].is_material()) continue;
+    const grid::GridIndex c = g.IndexOf(linear);
+    bool surface = false;
+    for (int axis = 0; axis < 3 && !surface; ++axis)
+      for (int side : {-1, 1}) {
+        grid::GridIndex n = c;
+        n[axis] += side;
+        if (g.Contains(n) && !environment[g.LinearIndex(n)].is_material()) surface = true;
+      }
+    if (!surface) continue;
+    const Eigen::Vector3d centre = g.CellCenter(c);
+    boxes.push_back({centre - half, centre + half});
+  }
+  return boxes;
+}
+
+/// Static boxes (one compound shape) and the peg as a dynamic frictionless box driven by
+/// velocity commands.
 class BulletPeg {
  public:
-  explicit BulletPeg(const Eigen::Vector3d& peg_half) {
+  BulletPeg(const Eigen::Vector3d& peg_half, const std::vector<StaticBox>& boxes) {
     world_ = std::make_unique<btDiscreteDynamicsWorld>(&dispatcher_, &broadphase_, &solver_, &configuration_);
     world_->setGravity(btVector3(0, 0, 0));
-    // Free space (0, 10]^3 bounded by border slabs; the block z <= 3 around the hole
-    // x, y in (2, 2.5], whose bottom is z = 0.125.
-    AddBox({-2, -2, -2}, {0, 12, 12});
-    AddBox({10, -2, -2}, {12, 12, 12});
-    AddBox({0, -2, -2}, {10, 0, 12});
-    AddBox({0, 10, -2}, {10, 12, 12});
-    AddBox({0, 0, -2}, {10, 10, 0});
-    AddBox({0, 0, 10}, {10, 10, 12});
-    AddBox({0, 0, 0}, {2, 10, 3});
-    AddBox({2.5, 0, 0}, {10, 10, 3});
-    AddBox({2, 0, 0}, {2.5, 2, 3});
-    AddBox({2, 2.5, 0}, {2.5, 10, 3});
-    AddBox({2, 2, 0}, {2.5, 2.5, 0.125});
+    compound_ = std::make_unique<btCompoundShape>(true, static_cast<int>(boxes.size()));
+    for (const StaticBox& b : boxes) {
+      const Eigen::Vector3d half = 0.5 * (b.hi - b.lo), c = 0.5 * (b.hi + b.lo);
+      shapes_.push_back(std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z())));
+      compound_->addChildShape(btTransform(btQuaternion::getIdentity(), btVector3(c.x(), c.y(), c.z())),
+                               shapes_.back().get());
+    }
+    scene_ = std::make_unique<btRigidBody>(0.0, nullptr, compound_.get());
+    scene_->setFriction(0.0);
+    world_->addRigidBody(scene_.get());
     peg_shape_ = std::make_unique<btBoxShape>(btVector3(peg_half.x(), peg_half.y(), peg_half.z()));
     btVector3 inertia(0, 0, 0);
     peg_shape_->calculateLocalInertia(1.0, inertia);
@@ -131,23 +165,14 @@ class BulletPeg {
   }
 
  private:
-  void AddBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    const Eigen::Vector3d half = 0.5 * (hi - lo), c = 0.5 * (hi + lo);
-    shapes_.push_back(std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half.z())));
-    auto body = std::make_unique<btRigidBody>(0.0, nullptr, shapes_.back().get());
-    body->setWorldTransform(btTransform(btQuaternion::getIdentity(), btVector3(c.x(), c.y(), c.z())));
-    body->setFriction(0.0);
-    world_->addRigidBody(body.get());
-    statics_.push_back(std::move(body));
-  }
-
   btDefaultCollisionConfiguration configuration_;
   btCollisionDispatcher dispatcher_{&configuration_};
   btDbvtBroadphase broadphase_;
   btSequentialImpulseConstraintSolver solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<std::unique_ptr<btRigidBody>> statics_;
+  std::unique_ptr<btCompoundShape> compound_;
+  std::unique_ptr<btRigidBody> scene_;
   std::unique_ptr<btCollisionShape> peg_shape_;
   std::unique_ptr<btRigidBody> peg_;
 };
@@ -245,7 +270,6 @@ int main(int argc, char** argv) {
               substeps);
   const Eigen::Vector3d centre_offset(0.0625, 0.0625, 0.0625);  // body origin -> peg centre
   const Eigen::Vector3d peg_half(0.1875, 0.1875, 0.4375);
-  BulletPeg bullet(peg_half);
   std::vector<Eigen::VectorXd> starts;
   for (int i = 0; static_cast<int>(starts.size()) < commands; ++i) {
     Eigen::VectorXd q = peg.goal;
@@ -253,22 +277,33 @@ int main(int argc, char** argv) {
                   centre_offset + Eigen::Vector3d(0.0, 0.0, 0.0);
     if (peg_sim.IsFree(q)) starts.push_back(q);
   }
-  std::vector<Eigen::Isometry3d> ours, theirs;
+  std::vector<Eigen::Isometry3d> ours;
   const auto t0 = Clock::now();
   for (const Eigen::VectorXd& q : starts) ours.push_back(peg.robot->BodyPoses(peg_sim.Simulate(q, peg.goal, {}, nullptr).q)[0]);
-  const auto t1 = Clock::now();
+  const double ours_rate = starts.size() / Seconds(t0, Clock::now());
   const Eigen::Isometry3d X_goal = peg.robot->BodyPoses(peg.goal)[0];
-  for (const Eigen::VectorXd& q : starts) {
-    Eigen::Isometry3d X = peg.robot->BodyPoses(q)[0];
-    X.translation() += centre_offset;
-    Eigen::Isometry3d X_target = X_goal;
-    X_target.translation() += centre_offset;
-    Eigen::Isometry3d end = SimulateBullet(&bullet, full.controller, X, X_target, full.controller_frequency,
-                                           full.duration, substeps);
-    end.translation() -= end.linear() * centre_offset;
-    theirs.push_back(end);
-  }
-  const auto t2 = Clock::now();
+  // Bullet, twice: the analytic boxes (its best case) and our grid's surface voxels.
+  const auto run_bullet = [&](const std::vector<StaticBox>& boxes, double* rate) {
+    BulletPeg bullet(peg_half, boxes);
+    std::vector<Eigen::Isometry3d> ends;
+    const auto b0 = Clock::now();
+    for (const Eigen::VectorXd& q : starts) {
+      Eigen::Isometry3d X = peg.robot->BodyPoses(q)[0];
+      X.translation() += centre_offset;
+      Eigen::Isometry3d X_target = X_goal;
+      X_target.translation() += centre_offset;
+      Eigen::Isometry3d end =
+          SimulateBullet(&bullet, full.controller, X, X_target, full.controller_frequency, full.duration, substeps);
+      end.translation() -= end.linear() * centre_offset;
+      ends.push_back(end);
+    }
+    *rate = starts.size() / Seconds(b0, Clock::now());
+    return ends;
+  };
+  double analytic_rate = 0.0, voxel_rate = 0.0;
+  const std::vector<Eigen::Isometry3d> theirs = run_bullet(AnalyticBoxes(), &analytic_rate);
+  const std::vector<StaticBox> voxels = SurfaceVoxelBoxes(peg.robot->environment());
+  const std::vector<Eigen::Isometry3d> theirs_voxel = run_bullet(voxels, &voxel_rate);
   // Outcome classes by the body origin's height: in the hole (the peg's centre below the
   // block's top), jammed at the rim (partly in, tilted), or resting on the block.
   const auto outcome = [](const Eigen::Isometry3d& X) {
@@ -295,15 +330,23 @@ int main(int argc, char** argv) {
                   Format(ours[i].translation()).c_str(), tilt_ours.back(), names[a],
                   Format(theirs[i].translation()).c_str(), tilt_theirs.back(), names[b]);
   }
-  const double ours_rate = starts.size() / Seconds(t0, t1), bullet_rate = starts.size() / Seconds(t1, t2);
+  int voxel_count[3] = {0, 0, 0}, voxel_agree = 0;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    ++voxel_count[outcome(theirs_voxel[i])];
+    voxel_agree += outcome(theirs_voxel[i]) == outcome(theirs[i]);
+  }
   std::printf("   %zu commands of 10 s from starts above the block toward the goal in the hole\n", starts.size());
   std::printf("   %-8s %10s %12s %18s %13s %18s\n", "", "sims/s", "in the hole", "jammed at the rim", "on the block",
               "tilt median (rad)");
   std::printf("   %-8s %10.0f %12d %18d %13d %18.3f\n", "ours", ours_rate, ours_count[0], ours_count[1], ours_count[2],
               QuartilesOf(tilt_ours).median);
-  std::printf("   %-8s %10.0f %12d %18d %13d %18.3f\n", "Bullet", bullet_rate, theirs_count[0], theirs_count[1],
+  std::printf("   %-8s %10.0f %12d %18d %13d %18.3f\n", "Bullet", analytic_rate, theirs_count[0], theirs_count[1],
               theirs_count[2], QuartilesOf(tilt_theirs).median);
-  std::printf("   speed ratio ours / Bullet: %.2f x\n", ours_rate / bullet_rate);
+  std::printf("   %-8s %10.0f %12d %18d %13d   (%zu voxel boxes; its class = the analytic run's in %d of %zu)\n",
+              "Bullet-v", voxel_rate, voxel_count[0], voxel_count[1], voxel_count[2], voxels.size(), voxel_agree,
+              starts.size());
+  std::printf("   speed ratio ours / Bullet: %.2f x (analytic boxes), %.2f x (surface voxels)\n",
+              ours_rate / analytic_rate, ours_rate / voxel_rate);
   const Quartiles gap = QuartilesOf(gaps);
   std::printf("   same outcome class: %d of %zu; final position gap (m) q1 %.3f, median %.3f, q3 %.3f", agree,
               starts.size(), gap.q1, gap.median, gap.q3);
