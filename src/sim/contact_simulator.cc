@@ -168,6 +168,7 @@ bool ContactSimulator::FindPenetrations(const std::vector<Eigen::Isometry3d>& po
                                         const std::vector<Eigen::Isometry3d>& previous,
                                         std::vector<Penetration>* out, PointBounds* bounds) const {
   out->clear();
+  if (!params_.broad_phase) bounds = nullptr;
   const grid::SignedDistanceField& sdf = normals_->sdf();
   const grid::GridGeometry& g = sdf.geometry();
   const Eigen::Vector3d extent = g.extent();
@@ -194,7 +195,7 @@ bool ContactSimulator::FindPenetrations(const std::vector<Eigen::Isometry3d>& po
       if (inside && bounds != nullptr &&
           CannotPenetrate(bounds->cluster_lower[kc], cluster.radius, bounds->travel - bounds->cluster_stamp[kc]))
         continue;
-      if (inside) {
+      if (inside && params_.broad_phase) {
         const double value = sdf.Value(g.X_WG() * c_G);
         if (bounds != nullptr) {
           bounds->cluster_lower[kc] = value;

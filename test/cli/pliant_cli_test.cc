@@ -91,6 +91,8 @@ TEST(PliantCli, PlanJsonFollowsTheDocumentedContractOnEveryBundledScenario) {
     if (entry.path().stem() == "panda_soft_reach") {
       if (!std::filesystem::exists(shared + "/example-robot-data")) continue;  // needs the shared Panda
       plans.push_back(file + " -D pliant.robot:data_dir=" + shared);
+    } else if (entry.path().stem() == "se3_path_metric_test") {
+      plans.push_back(file + " -D problem:goal.z=3.0625");  // the shaft, like the hole, has no clearance
     } else if (entry.path().stem() == "peg_in_hole") {
       // No lateral clearance in the hole: a sampling planner does not find it in 20 s (the
       // simulator plans into it through contact, ContactStatePropagator's SST test). Above it:

@@ -188,6 +188,16 @@ TEST(ScenarioFiles, SimulatorScenesAreTheOriginalBuildersCellForCell) {
     const bool hole = In(c.x(), 2, 2.5) && In(c.y(), 2, 2.5) && In(c.z(), 0.125, 3);
     return !interior || (c.z() <= 3 && !hole);
   });
+  ExpectCells("se2_path_metric_test.cfg", {112, 80, 8}, [](const Eigen::Vector3d& c) {
+    const bool rooms = (In(c.x(), 0.5, 6.5) || In(c.x(), 7.5, 13.5)) && In(c.y(), 0.5, 9.5);
+    return !(rooms || (In(c.x(), 0.5, 13.5) && In(c.y(), 4.5, 5.5)));
+  });
+  ExpectCells("se3_path_metric_test.cfg", {80, 80, 80}, [](const Eigen::Vector3d& c) {
+    const bool xy = In(c.x(), 0.5, 9.5) && In(c.y(), 0.5, 9.5);
+    const bool slabs = xy && ((c.z() > 0.5 && c.z() < 4.5) || (c.z() > 5.5 && c.z() < 9.5));
+    const bool shaft = In(c.x(), 4.75, 5.25) && In(c.y(), 4.75, 5.25) && c.z() > 0.5 && c.z() < 9.5;
+    return !(slabs || shaft);
+  });
   // The robots: the maze's L (2 arms of 4 x 14 points, 8 layers, sharing a 4 x 4 corner) and the
   // peg (4 x 4 x 8), both rigid; at the goals the peg's footprint is the hole's 4 x 4 cells.
   EXPECT_EQ(BuildBody(LoadScenario(ScenarioFile("se2_maze.cfg")))->size(), (2 * 4 * 14 - 16) * 8);

@@ -227,6 +227,37 @@ TEST(ContactSimulator, NoisyParticlesAreIdenticalForOneTwoAndFourThreads) {
 // A fast push deep into a floor (5 cells of into-surface motion per control step): the §4.5
 // controller removes the into-surface motion beyond one cell from the command itself, so the
 // robot needs fewer micro-steps and resolver iterations and still slides to the same place.
+// The broad phase skips only points that cannot touch material: every result is the same, bit
+// for bit, with it off (noisy SE(2) particles into a wall, and the peg into its corner).
+TEST(ContactSimulator, TheBroadPhaseNeverChangesAResult) {
+  NoisyRoom room;
+  ContactSimulatorParams p = Params(3);
+  const ContactSimulator fast(room.robot, nullptr, p);
+  p.broad_phase = false;
+  const ContactSimulator slow(room.robot, nullptr, p);
+  const auto a = SimulateParticles(fast, {room.start}, room.target, 12, room.noise, 5, 2);
+  const auto b = SimulateParticles(slow, {room.start}, room.target, 12, room.noise, 5, 2);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].q, b[i].q) << "particle " << i;
+    EXPECT_EQ(a[i].resolver_iterations, b[i].resolver_iterations) << "particle " << i;
+  }
+  std::vector<Eigen::Vector3d> peg;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k) peg.emplace_back(0.1 * i, 0.1 * j, 0.1 * k);
+  auto robot = Body(World([](const Eigen::Vector3d& c) { return c.x() < 0.5 || c.y() < 0.5 || c.z() < 0.5; }), peg,
+                    model::RigidBodySpace::kSE3);
+  Eigen::VectorXd start(7), target(7);
+  start << 1.2, 1.3, 1.1, 0, 0, 0, 1;
+  target << 0.3, 0.3, 0.3, 0, 0, 0, 1;
+  ContactSimulatorParams q = Params(6);
+  const SimulationResult with = ContactSimulator(robot, nullptr, q).Simulate(start, target, {}, nullptr);
+  q.broad_phase = false;
+  const SimulationResult without = ContactSimulator(robot, nullptr, q).Simulate(start, target, {}, nullptr);
+  EXPECT_EQ(with.q, without.q);
+  EXPECT_EQ(with.micro_steps, without.micro_steps);
+}
+
 TEST(ContactSimulator, TheContactControllerSlidesWithFewerMicroSteps) {
   auto robot = Body(World(kFloor), {Eigen::Vector3d::Zero()}, model::RigidBodySpace::kTranslation3);
   const Eigen::Vector3d start(0.5, 0.5, 0.8), target(1.4, 1.2, -5.0);

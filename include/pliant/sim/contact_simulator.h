@@ -81,6 +81,9 @@ struct ContactSimulatorParams {
   /// through the same stacked Jacobians. Off in the thesis' final configurations.
   bool contact_controller = false;
   bool record_trajectory = false;    ///< Keep the configuration after every control step.
+  /// Skip points that cannot touch material (clusters and cached bounds, decisions.md). It never
+  /// changes a result; false tests every point at every step (for checking it, slower).
+  bool broad_phase = true;
 };
 
 /// @throws std::invalid_argument naming the field and its value (the PID parameters through
