@@ -20,7 +20,8 @@ SimulationProblem MakeSimulationProblem(const io::Scenario& scenario) {
   deform::DeformationCostModelParams params;
   params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
   const io::ScenarioAssets assets = io::LoadScenarioAssets(scenario);
-  auto environment_model = std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params);
+  auto environment_model =
+      std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params);
   const model::RigidBodyPoseMap map(scenario.problem.state_space);
   SimulationProblem problem;
   problem.robot = std::make_shared<const model::RigidBodyCostModel>(environment_model, map);

@@ -158,12 +158,11 @@ int RunSimulate(const SimulateOptions& options) {
   if (!options.out_dir.empty()) {
     CreateOutputFolder(options.out_dir);
     const std::vector<std::string> names = CoordinateNames(space);
-    WriteFileAtomically(options.out_dir + "/particles.csv", [&](std::ostream& out) {
-      WriteParticlesCsv(results, names, *problem.robot, to, out);
-    });
+    WriteFileAtomically(options.out_dir + "/particles.csv",
+                        [&](std::ostream& out) { WriteParticlesCsv(results, names, *problem.robot, to, out); });
     std::ostringstream title;
-    title << scenario.problem.name << ": " << particles << " particles, noise " << noise << ", reached "
-          << reached << ", stuck " << stuck;
+    title << scenario.problem.name << ": " << particles << " particles, noise " << noise << ", reached " << reached
+          << ", stuck " << stuck;
     WriteFileAtomically(options.out_dir + "/trajectories.svg",
                         [&](std::ostream& out) { WriteTrajectoriesSvg(problem, results, title.str(), out); });
     result["out_dir"] = options.out_dir;

@@ -118,8 +118,9 @@ ScenarioSimulation ReadScenarioSimulation(const IniSection& s, int num_velocitie
   if (out.noise_model == "additive" || out.noise_model == "proportional") {
     const Eigen::VectorXd bound = PerAxis(require("noise.bound"), n, non_negative, "noise.bound must be >= 0");
     for (int k = 0; k < n; ++k)
-      out.noise.push_back(out.noise_model == "additive" ? sim::ActuationNoise(sim::AdditiveNoise{stddev, bound[k]})
-                                                        : sim::ActuationNoise(sim::ProportionalNoise{stddev, bound[k]}));
+      out.noise.push_back(out.noise_model == "additive"
+                              ? sim::ActuationNoise(sim::AdditiveNoise{stddev, bound[k]})
+                              : sim::ActuationNoise(sim::ProportionalNoise{stddev, bound[k]}));
   } else if (out.noise_model == "thesis") {
     const Eigen::VectorXd k_prop = PerAxis(require("noise.k_prop"), n, non_negative, "noise.k_prop must be >= 0");
     const Eigen::VectorXd k_min = PerAxis(require("noise.k_min"), n, non_negative, "noise.k_min must be >= 0");

@@ -60,8 +60,8 @@ ContactStatePropagator::ContactStatePropagator(const oc::SpaceInformationPtr& si
   axes_ = CommandedAxes(max_offset);
   PLIANT_THROW_UNLESS(si->getControlSpace()->getDimension() == axes_.size(),
                       "ContactStatePropagator: the control space has " << si->getControlSpace()->getDimension()
-                                                                        << " dimensions, " << axes_.size()
-                                                                        << " axes are commanded");
+                                                                       << " dimensions, " << axes_.size()
+                                                                       << " axes are commanded");
 }
 
 Eigen::VectorXd ContactStatePropagator::Offset(const oc::Control* control) const {

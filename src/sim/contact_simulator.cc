@@ -41,14 +41,15 @@ void Validate(const ContactSimulatorParams& p) {
   CheckPositive(p.controller_frequency, "controller_frequency");
   CheckPositive(p.duration, "duration");
   CheckFraction(p.micro_step_cells, "micro_step_cells");
-  PLIANT_THROW_UNLESS(std::isfinite(p.collision_tolerance_cells) && p.collision_tolerance_cells >= 0.0 &&
-                          p.collision_tolerance_cells < 1.0,
-                      "ContactSimulatorParams: collision_tolerance_cells must be in [0, 1), got "
-                          << p.collision_tolerance_cells);
-  PLIANT_THROW_UNLESS(p.max_resolver_iterations >= 1, "ContactSimulatorParams: max_resolver_iterations must be >= 1, got "
-                                                          << p.max_resolver_iterations);
-  PLIANT_THROW_UNLESS(p.scale_decay_interval >= 1, "ContactSimulatorParams: scale_decay_interval must be >= 1, got "
-                                                       << p.scale_decay_interval);
+  PLIANT_THROW_UNLESS(
+      std::isfinite(p.collision_tolerance_cells) && p.collision_tolerance_cells >= 0.0 &&
+          p.collision_tolerance_cells < 1.0,
+      "ContactSimulatorParams: collision_tolerance_cells must be in [0, 1), got " << p.collision_tolerance_cells);
+  PLIANT_THROW_UNLESS(
+      p.max_resolver_iterations >= 1,
+      "ContactSimulatorParams: max_resolver_iterations must be >= 1, got " << p.max_resolver_iterations);
+  PLIANT_THROW_UNLESS(p.scale_decay_interval >= 1,
+                      "ContactSimulatorParams: scale_decay_interval must be >= 1, got " << p.scale_decay_interval);
   CheckFraction(p.scale_decay, "scale_decay");
   CheckFraction(p.min_scale, "min_scale");
   CheckNonNegative(p.reached_distance, "reached_distance");
@@ -165,8 +166,8 @@ void ContactSimulator::BuildClusters(const deform::PointBody& body, std::vector<
 }
 
 bool ContactSimulator::FindPenetrations(const std::vector<Eigen::Isometry3d>& poses,
-                                        const std::vector<Eigen::Isometry3d>& previous,
-                                        std::vector<Penetration>* out, PointBounds* bounds) const {
+                                        const std::vector<Eigen::Isometry3d>& previous, std::vector<Penetration>* out,
+                                        PointBounds* bounds) const {
   out->clear();
   if (!params_.broad_phase) bounds = nullptr;
   const grid::SignedDistanceField& sdf = normals_->sdf();
@@ -203,50 +204,51 @@ bool ContactSimulator::FindPenetrations(const std::vector<Eigen::Isometry3d>& po
         }
         if (CannotPenetrate(value, cluster.radius, 0.0)) continue;
       }
-    for (int j = cluster.begin; j < cluster.end; ++j) {
-      const int i = cluster_points_[static_cast<std::size_t>(j)];
-      const std::size_t k = static_cast<std::size_t>(offset + i);
-      const Eigen::Vector3d p_B = body.point(i);
-      // Outside the grid: the boundary is a wall (tested exactly: it costs a transform).
-      const Eigen::Vector3d p_G = X_GB * p_B;
-      const Eigen::Vector3d below = (-p_G).cwiseMax(0.0), above = (p_G - extent).cwiseMax(0.0);
-      if (below.maxCoeff() > tolerance || above.maxCoeff() > tolerance) {
-        const Eigen::Vector3d push_G = below - above;  // inward, by how far the point is out
-        out->push_back(Penetration{b, X * p_B, g.X_WG().linear() * push_G});
-        continue;
+      for (int j = cluster.begin; j < cluster.end; ++j) {
+        const int i = cluster_points_[static_cast<std::size_t>(j)];
+        const std::size_t k = static_cast<std::size_t>(offset + i);
+        const Eigen::Vector3d p_B = body.point(i);
+        // Outside the grid: the boundary is a wall (tested exactly: it costs a transform).
+        const Eigen::Vector3d p_G = X_GB * p_B;
+        const Eigen::Vector3d below = (-p_G).cwiseMax(0.0), above = (p_G - extent).cwiseMax(0.0);
+        if (below.maxCoeff() > tolerance || above.maxCoeff() > tolerance) {
+          const Eigen::Vector3d push_G = below - above;  // inward, by how far the point is out
+          out->push_back(Penetration{b, X * p_B, g.X_WG().linear() * push_G});
+          continue;
+        }
+        if (bounds != nullptr && CannotPenetrate(bounds->lower[k], 0.0, bounds->travel - bounds->stamp[k]))
+          continue;  // cannot have reached material since its SDF was last read
+        const Eigen::Vector3d p_W = g.X_WG() * p_G;
+        const double value = sdf.Value(p_W);
+        if (bounds != nullptr) {
+          bounds->lower[k] = value;
+          bounds->stamp[k] = bounds->travel;
+        }
+        if (!(value < -tolerance)) continue;
+        double value_again = 0.0;
+        Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+        sdf.ValueAndGradient(p_W, &value_again, &gradient);
+        const double slope = gradient.norm();
+        const double depth = -value / std::max(1.0, slope);
+        const Eigen::Vector3d motion = previous.empty()
+                                           ? Eigen::Vector3d::Zero()
+                                           : Eigen::Vector3d(p_W - previous[static_cast<std::size_t>(b)] * p_B);
+        std::optional<Eigen::Vector3d> normal = normals_->Lookup(p_W, motion);
+        if (!normal && slope > 0.0) normal = Eigen::Vector3d(gradient / slope);
+        if (!normal) {
+          resolvable = false;
+          continue;
+        }
+        out->push_back(Penetration{b, p_W, *normal * depth});
       }
-      if (bounds != nullptr && CannotPenetrate(bounds->lower[k], 0.0, bounds->travel - bounds->stamp[k]))
-        continue;  // cannot have reached material since its SDF was last read
-      const Eigen::Vector3d p_W = g.X_WG() * p_G;
-      const double value = sdf.Value(p_W);
-      if (bounds != nullptr) {
-        bounds->lower[k] = value;
-        bounds->stamp[k] = bounds->travel;
-      }
-      if (!(value < -tolerance)) continue;
-      double value_again = 0.0;
-      Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-      sdf.ValueAndGradient(p_W, &value_again, &gradient);
-      const double slope = gradient.norm();
-      const double depth = -value / std::max(1.0, slope);
-      const Eigen::Vector3d motion =
-          previous.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(p_W - previous[static_cast<std::size_t>(b)] * p_B);
-      std::optional<Eigen::Vector3d> normal = normals_->Lookup(p_W, motion);
-      if (!normal && slope > 0.0) normal = Eigen::Vector3d(gradient / slope);
-      if (!normal) {
-        resolvable = false;
-        continue;
-      }
-      out->push_back(Penetration{b, p_W, *normal * depth});
-    }
     }
   }
   return resolvable;
 }
 
 Eigen::VectorXd ContactSimulator::SolvePointMotions(const Eigen::VectorXd& q,
-                                                     const std::vector<Eigen::Isometry3d>& poses,
-                                                     const std::vector<Penetration>& points, Workspace* ws) const {
+                                                    const std::vector<Eigen::Isometry3d>& poses,
+                                                    const std::vector<Penetration>& points, Workspace* ws) const {
   const int nv = robot_->num_velocities();
   const Eigen::Index rows = 3 * static_cast<Eigen::Index>(points.size());
   ws->J.resize(rows, nv);
@@ -316,9 +318,9 @@ void ContactSimulator::CheckStart(const Eigen::VectorXd& start) const {
   PLIANT_THROW_UNLESS(penetrations.empty() && resolvable,
                       "ContactSimulator::Simulate: the start configuration is in contact: "
                           << (penetrations.empty() ? std::string("a point is in material without a surface normal")
-                                                   : "body " + std::to_string(penetrations[0].body) + " has a point at (" +
-                                                         std::to_string(penetrations[0].p_W.x()) + ", " +
-                                                         std::to_string(penetrations[0].p_W.y()) + ", " +
+                                                   : "body " + std::to_string(penetrations[0].body) +
+                                                         " has a point at (" + std::to_string(penetrations[0].p_W.x()) +
+                                                         ", " + std::to_string(penetrations[0].p_W.y()) + ", " +
                                                          std::to_string(penetrations[0].p_W.z()) + ") " +
                                                          std::to_string(penetrations[0].correction_W.norm()) +
                                                          " m deep in material or outside the grid"));
@@ -336,16 +338,16 @@ bool ContactSimulator::IsFree(const model::ConfigurationRef& q) const {
 SimulationResult ContactSimulator::Simulate(const model::ConfigurationRef& start_ref,
                                             const model::ConfigurationRef& target_ref, const AxisNoise& noise,
                                             core::Rng* rng, std::optional<double> duration) const {
-  PLIANT_THROW_UNLESS(!duration || (std::isfinite(*duration) && *duration > 0.0 && *duration * params_.controller_frequency <= 1e7),
-                      "ContactSimulator::Simulate: duration must be finite, > 0 and at most 1e7 control steps, got "
-                          << *duration);
+  PLIANT_THROW_UNLESS(
+      !duration || (std::isfinite(*duration) && *duration > 0.0 && *duration * params_.controller_frequency <= 1e7),
+      "ContactSimulator::Simulate: duration must be finite, > 0 and at most 1e7 control steps, got " << *duration);
   const int nv = robot_->num_velocities();
-  PLIANT_THROW_UNLESS(start_ref.size() == robot_->num_positions() && start_ref.allFinite(),
-                      "ContactSimulator::Simulate: the start must have " << robot_->num_positions()
-                                                                         << " finite coordinates");
-  PLIANT_THROW_UNLESS(target_ref.size() == robot_->num_positions() && target_ref.allFinite(),
-                      "ContactSimulator::Simulate: the target must have " << robot_->num_positions()
-                                                                          << " finite coordinates");
+  PLIANT_THROW_UNLESS(
+      start_ref.size() == robot_->num_positions() && start_ref.allFinite(),
+      "ContactSimulator::Simulate: the start must have " << robot_->num_positions() << " finite coordinates");
+  PLIANT_THROW_UNLESS(
+      target_ref.size() == robot_->num_positions() && target_ref.allFinite(),
+      "ContactSimulator::Simulate: the target must have " << robot_->num_positions() << " finite coordinates");
   PLIANT_THROW_UNLESS(noise.empty() || static_cast<int>(noise.size()) == nv,
                       "ContactSimulator::Simulate: noise has " << noise.size() << " axes, the robot " << nv
                                                                << " (give none for noise-free runs)");

@@ -44,9 +44,9 @@ SurfaceNormalGrid::SurfaceNormalGrid(std::shared_ptr<const grid::SignedDistanceF
 }
 
 void SurfaceNormalGrid::AddBox(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half_extents) {
-  PLIANT_THROW_UNLESS(half_extents.allFinite() && (half_extents.array() > 0.0).all(),
-                      "SurfaceNormalGrid::AddBox: half extents must be finite and > 0, got "
-                          << half_extents.transpose());
+  PLIANT_THROW_UNLESS(
+      half_extents.allFinite() && (half_extents.array() > 0.0).all(),
+      "SurfaceNormalGrid::AddBox: half extents must be finite and > 0, got " << half_extents.transpose());
   PLIANT_THROW_UNLESS(X_WB.matrix().allFinite(), "SurfaceNormalGrid::AddBox: the box pose is not finite");
   const grid::GridGeometry& g = geometry();
   const double band = 1.5 * g.resolution();
@@ -162,7 +162,8 @@ void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
           const double distance = (ClosestPointOnTriangle(centre, a, b, c) - centre).norm();
           if (distance > band) continue;
           std::vector<Near>& list = near[slot];
-          auto same = std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
+          auto same =
+              std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
           if (same != list.end()) {
             same->distance = std::min(same->distance, distance);
             continue;

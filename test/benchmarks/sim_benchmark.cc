@@ -85,9 +85,9 @@ struct StaticBox {
 /// peg_in_hole as Bullet's best case: the 2-unit border, the block around the hole and the
 /// hole's floor as 11 analytic boxes.
 std::vector<StaticBox> AnalyticBoxes() {
-  return {{{-2, -2, -2}, {0, 12, 12}},  {{10, -2, -2}, {12, 12, 12}}, {{0, -2, -2}, {10, 0, 12}},
-          {{0, 10, -2}, {10, 12, 12}},  {{0, 0, -2}, {10, 10, 0}},    {{0, 0, 10}, {10, 10, 12}},
-          {{0, 0, 0}, {2, 10, 3}},      {{2.5, 0, 0}, {10, 10, 3}},   {{2, 0, 0}, {2.5, 2, 3}},
+  return {{{-2, -2, -2}, {0, 12, 12}}, {{10, -2, -2}, {12, 12, 12}},  {{0, -2, -2}, {10, 0, 12}},
+          {{0, 10, -2}, {10, 12, 12}}, {{0, 0, -2}, {10, 10, 0}},     {{0, 0, 10}, {10, 10, 12}},
+          {{0, 0, 0}, {2, 10, 3}},     {{2.5, 0, 0}, {10, 10, 3}},    {{2, 0, 0}, {2.5, 2, 3}},
           {{2, 2.5, 0}, {2.5, 10, 3}}, {{2, 2, 0}, {2.5, 2.5, 0.125}}};
 }
 
@@ -206,10 +206,14 @@ int main(int argc, char** argv) {
   bool verbose = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--pairs" && i + 1 < argc) pairs = std::atoi(argv[++i]);
-    else if (a == "--commands" && i + 1 < argc) commands = std::atoi(argv[++i]);
-    else if (a == "--substeps" && i + 1 < argc) substeps = std::atoi(argv[++i]);
-    else if (a == "--verbose") verbose = true;
+    if (a == "--pairs" && i + 1 < argc)
+      pairs = std::atoi(argv[++i]);
+    else if (a == "--commands" && i + 1 < argc)
+      commands = std::atoi(argv[++i]);
+    else if (a == "--substeps" && i + 1 < argc)
+      substeps = std::atoi(argv[++i]);
+    else if (a == "--verbose")
+      verbose = true;
     else {
       std::printf("usage: sim_benchmark [--pairs N] [--commands N] [--substeps N] [--verbose]\n");
       return a == "--help" ? 0 : 1;
@@ -243,8 +247,8 @@ int main(int argc, char** argv) {
   std::printf("\n2. SimulateParticles wall-clock speed-up, 2 threads over 1 (%d interleaved pairs)\n", pairs);
   std::printf("   %-12s %10s %18s %22s\n", "scene", "particles", "1-thread sims/s", "speed-up q1 / med / q3");
   for (const auto& [name, problem, from, to] :
-       {std::tuple<const char*, const app::SimulationProblem*, Eigen::VectorXd, Eigen::VectorXd>{
-            "se2_maze", &maze, maze.start, maze_to},
+       {std::tuple<const char*, const app::SimulationProblem*, Eigen::VectorXd, Eigen::VectorXd>{"se2_maze", &maze,
+                                                                                                 maze.start, maze_to},
         {"peg_in_hole", &peg, peg_from, peg.goal}}) {
     for (int n : {24, 100}) {
       std::vector<double> ratios;
@@ -279,7 +283,8 @@ int main(int argc, char** argv) {
   }
   std::vector<Eigen::Isometry3d> ours;
   const auto t0 = Clock::now();
-  for (const Eigen::VectorXd& q : starts) ours.push_back(peg.robot->BodyPoses(peg_sim.Simulate(q, peg.goal, {}, nullptr).q)[0]);
+  for (const Eigen::VectorXd& q : starts)
+    ours.push_back(peg.robot->BodyPoses(peg_sim.Simulate(q, peg.goal, {}, nullptr).q)[0]);
   const double ours_rate = starts.size() / Seconds(t0, Clock::now());
   const Eigen::Isometry3d X_goal = peg.robot->BodyPoses(peg.goal)[0];
   // Bullet, twice: the analytic boxes (its best case) and our grid's surface voxels.
@@ -326,9 +331,9 @@ int main(int argc, char** argv) {
     tilt_ours.push_back(Eigen::AngleAxisd(ours[i].linear()).angle());
     tilt_theirs.push_back(Eigen::AngleAxisd(theirs[i].linear()).angle());
     if (verbose)
-      std::printf("   start %s: ours %s (%.3f rad, %s), Bullet %s (%.3f rad, %s)\n", Format(starts[i].head<3>()).c_str(),
-                  Format(ours[i].translation()).c_str(), tilt_ours.back(), names[a],
-                  Format(theirs[i].translation()).c_str(), tilt_theirs.back(), names[b]);
+      std::printf("   start %s: ours %s (%.3f rad, %s), Bullet %s (%.3f rad, %s)\n",
+                  Format(starts[i].head<3>()).c_str(), Format(ours[i].translation()).c_str(), tilt_ours.back(),
+                  names[a], Format(theirs[i].translation()).c_str(), tilt_theirs.back(), names[b]);
   }
   int voxel_count[3] = {0, 0, 0}, voxel_agree = 0;
   for (std::size_t i = 0; i < starts.size(); ++i) {

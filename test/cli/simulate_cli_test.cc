@@ -51,9 +51,10 @@ TEST(PliantSimulate, ReportsTheOutcomeDistributionTheSameForAnyThreadCount) {
     EXPECT_EQ(a[key], b[key]) << key;
   const std::string csv = Slurp(dir / "one" / "particles.csv");
   EXPECT_EQ(csv, Slurp(dir / "two" / "particles.csv")) << "1 and 2 threads give the same particles";
-  EXPECT_EQ(csv.rfind("particle,reached,stuck,contact,stop,control_steps,resolver_iterations,distance_to_target,x,y,theta\n",
-                      0),
-            0u);
+  EXPECT_EQ(
+      csv.rfind("particle,reached,stuck,contact,stop,control_steps,resolver_iterations,distance_to_target,x,y,theta\n",
+                0),
+      0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
   const std::string svg = Slurp(dir / "one" / "trajectories.svg");
   EXPECT_NE(svg.find("<polyline"), std::string::npos);

@@ -74,8 +74,9 @@ TEST(ScenarioSimulation, NoiseModelsReadTheirKeys) {
   ASSERT_EQ(a.simulation->noise.size(), 3u);
   EXPECT_EQ(std::get<sim::AdditiveNoise>(a.simulation->noise[2]).bound, 0.01);
   EXPECT_EQ(std::get<sim::AdditiveNoise>(a.simulation->noise[0]).stddev, 0.5);
-  const Scenario t = Parse("kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.stddev = 0.3\nnoise.k_prop = 0.2\n"
-                           "noise.k_min = 0.05\n");
+  const Scenario t = Parse(
+      "kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.stddev = 0.3\nnoise.k_prop = 0.2\n"
+      "noise.k_min = 0.05\n");
   const auto& thesis = std::get<sim::ThesisNoise>(t.simulation->noise[1]);
   EXPECT_EQ(thesis.stddev, 0.3);
   EXPECT_EQ(thesis.k_prop, 0.2);
@@ -109,7 +110,8 @@ TEST(ScenarioSimulation, BadInputsNameFileLineKeyAndValue) {
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = nan\nvelocity_limit = 1\n"), ConfigError, "kp = 'nan'");
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nstiffness = 3\n"), ConfigError,
                                "unknown key 'stiffness'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = gaussian\n"), ConfigError, "noise = 'gaussian'");
+  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = gaussian\n"), ConfigError,
+                               "noise = 'gaussian'");
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = additive\n"), ConfigError,
                                "noise = additive needs 'noise.bound'");
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.k_prop = 1\nnoise.k_min = 0\n"
@@ -118,8 +120,7 @@ TEST(ScenarioSimulation, BadInputsNameFileLineKeyAndValue) {
   EXPECT_TRUE(Parse("kp = 1\nvelocity_limit = 1\nnoise = none\nnoise.bound = 0.1\n").simulation->noise.empty())
       << "noise = none leaves another model's parameters be";
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nduration = 0\n"), ConfigError, "duration = '0'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nduration = 1e9\n"), ConfigError,
-                               "more than 1e7");
+  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nduration = 1e9\n"), ConfigError, "more than 1e7");
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nmicro_step_cells = 2\n"), ConfigError,
                                "micro_step_cells = '2': must be in (0, 1]");
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nparticles = 0\n"), ConfigError, "particles = '0'");

@@ -52,8 +52,8 @@ struct PegInHole {
     p.reached_distance = 5 * 0.125;
     simulator = std::make_shared<const sim::ContactSimulator>(robot, nullptr, p);
     map = std::make_shared<const RigidBodyStateMap>(RigidBodySpace::kSE3);
-    space = MakeRigidBodyStateSpace(RigidBodySpace::kSE3, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(),
-                                                                               Eigen::Vector3d::Constant(10.0)));
+    space = MakeRigidBodyStateSpace(RigidBodySpace::kSE3,
+                                    Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(10.0)));
     max_offset = (Eigen::VectorXd(6) << 3, 3, 3, 0, 0, 0).finished();
     si = MakeContactControlSpaceInformation(space, simulator, map, max_offset);
     si->setup();
@@ -89,8 +89,10 @@ TEST(ContactStatePropagator, APropagationIsOneSimulatedCommandAndHeldAxesStayPut
   const Eigen::VectorXd reached = peg.map->ToConfiguration(to.get());
   EXPECT_TRUE(reached.isApprox(direct.q, 1e-12));
   EXPECT_TRUE(direct.contact);
-  EXPECT_LT(std::abs(reached[2] - 3.375), 0.02) << "the peg's lowest layer (0.375 below the origin) on the block (z = 3)";
-  EXPECT_LT(Eigen::Quaterniond(reached[6], reached[3], reached[4], reached[5]).angularDistance(Eigen::Quaterniond::Identity()),
+  EXPECT_LT(std::abs(reached[2] - 3.375), 0.02)
+      << "the peg's lowest layer (0.375 below the origin) on the block (z = 3)";
+  EXPECT_LT(Eigen::Quaterniond(reached[6], reached[3], reached[4], reached[5])
+                .angularDistance(Eigen::Quaterniond::Identity()),
             1e-6)
       << "rotation is not commanded: the controller holds it";
   EXPECT_TRUE(peg.si->isValid(to.get()));
@@ -101,8 +103,8 @@ TEST(ContactStatePropagator, APropagationIsOneSimulatedCommandAndHeldAxesStayPut
 TEST(ContactStatePropagator, TheCheckerAcceptsExactlyTheSimulatorsFreeStates) {
   const PegInHole peg;
   ob::ScopedState<> s(peg.si);
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(5, 5, 3.0), Eigen::Vector3d(2.1875, 2.1875, 0.5625),
-                                   Eigen::Vector3d(2.3125, 2.1875, 0.5625)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(5, 5, 3.0),
+                                   Eigen::Vector3d(2.1875, 2.1875, 0.5625), Eigen::Vector3d(2.3125, 2.1875, 0.5625)}) {
     Eigen::VectorXd q = peg.goal;
     q.head<3>() = p;
     peg.map->FromConfiguration(q, s.get());
@@ -118,16 +120,16 @@ TEST(ContactStatePropagator, TheCheckerAcceptsExactlyTheSimulatorsFreeStates) {
 
 TEST(ContactStatePropagator, RejectsBadArguments) {
   const PegInHole peg;
-  PLIANT_EXPECT_THROWS_MESSAGE(MakeTargetOffsetControlSpace(peg.space, Eigen::VectorXd::Zero(6)),
-                               std::invalid_argument, "no axis is commanded");
+  PLIANT_EXPECT_THROWS_MESSAGE(MakeTargetOffsetControlSpace(peg.space, Eigen::VectorXd::Zero(6)), std::invalid_argument,
+                               "no axis is commanded");
   PLIANT_EXPECT_THROWS_MESSAGE(
       MakeTargetOffsetControlSpace(peg.space, (Eigen::VectorXd(6) << 1, -1, 1, 0, 0, 0).finished()),
       std::invalid_argument, "bound 1 must be finite and >= 0");
   PLIANT_EXPECT_THROWS_MESSAGE(
       MakeContactControlSpaceInformation(peg.space, peg.simulator, peg.map, Eigen::VectorXd::Ones(3)),
       std::invalid_argument, "3 offset bounds, the robot has 6 tangent axes");
-  const ob::StateSpacePtr se2 =
-      MakeRigidBodyStateSpace(RigidBodySpace::kSE2, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()));
+  const ob::StateSpacePtr se2 = MakeRigidBodyStateSpace(
+      RigidBodySpace::kSE2, Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()));
   EXPECT_THROW(MakeContactControlSpaceInformation(se2, peg.simulator, peg.map, peg.max_offset), std::invalid_argument);
 }
 
@@ -174,8 +176,8 @@ TEST(ContactStatePropagator, SstPlansThePegIntoTheHoleThroughContact) {
     EXPECT_TRUE(peg.si->isValid(path.getState(i)));
     const Eigen::VectorXd q = peg.map->ToConfiguration(replay.get());
     const auto& prop = static_cast<const ContactStatePropagator&>(*peg.si->getStatePropagator());
-    const sim::SimulationResult r = peg.simulator->Simulate(
-        q, peg.robot->Integrate(q, prop.Offset(path.getControl(i))), {}, nullptr, path.getControlDuration(i));
+    const sim::SimulationResult r = peg.simulator->Simulate(q, peg.robot->Integrate(q, prop.Offset(path.getControl(i))),
+                                                            {}, nullptr, path.getControlDuration(i));
     touched = touched || r.contact;
     peg.map->FromConfiguration(r.q, replay.get());
     EXPECT_LT(peg.si->distance(replay.get(), path.getState(i + 1)), 1e-9) << "state " << i + 1;

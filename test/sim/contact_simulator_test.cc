@@ -3,7 +3,9 @@
 /// The contact simulator: a point pushed diagonally into a floor slides to the projection of
 /// its target and ends out of material; a body pushed into a corner sticks; the resolver's fail
 /// rule returns the last valid configuration; zero noise is deterministic; noisy particles are
-/// identical for 1, 2 and 4 threads; the §4.5 contact controller slides with fewer micro-steps; an arm's link slides through the same seam; bad inputs are rejected.
+/// identical for 1, 2 and 4 threads; the broad phase never changes a result; the §4.5 contact
+/// controller slides with fewer micro-steps; an arm's link slides through the same seam; bad
+/// inputs are rejected.
 #include <pliant/sim/contact_simulator.h>
 
 #include <cmath>
@@ -61,6 +63,16 @@ ContactSimulatorParams Params(int axes) {
 }
 
 const auto kFloor = [](const Eigen::Vector3d& c) { return c.z() < 0.5; };  // surface at z = 0.5
+const auto kCorner = [](const Eigen::Vector3d& c) { return c.x() < 0.5 || c.y() < 0.5 || c.z() < 0.5; };
+
+/// A 3 x 3 x 3 peg, points 0.1 m apart around its origin.
+std::vector<Eigen::Vector3d> Peg() {
+  std::vector<Eigen::Vector3d> peg;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int k = -1; k <= 1; ++k) peg.emplace_back(0.1 * i, 0.1 * j, 0.1 * k);
+  return peg;
+}
 
 double Sdf(const ContactSimulator& sim, const Eigen::Vector3d& p) { return sim.normals().sdf().Value(p); }
 
@@ -106,12 +118,8 @@ TEST(ContactSimulator, AFreeMotionReachesItsTargetAndStopsAtTheShortcut) {
 
 // An SE(3) peg (3×3×3 points, 0.1 m apart) pushed into the corner of a floor and two walls.
 TEST(ContactSimulator, APegPushedIntoACornerSticksOutOfMaterial) {
-  std::vector<Eigen::Vector3d> peg;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      for (int k = -1; k <= 1; ++k) peg.emplace_back(0.1 * i, 0.1 * j, 0.1 * k);
-  const auto corner = [](const Eigen::Vector3d& c) { return c.x() < 0.5 || c.y() < 0.5 || c.z() < 0.5; };
-  auto robot = Body(World(corner), peg, model::RigidBodySpace::kSE3);
+  const std::vector<Eigen::Vector3d> peg = Peg();
+  auto robot = Body(World(kCorner), peg, model::RigidBodySpace::kSE3);
   ContactSimulatorParams p = Params(6);
   const ContactSimulator sim(robot, nullptr, p);
   Eigen::VectorXd start(7), target(7);
@@ -241,12 +249,8 @@ TEST(ContactSimulator, TheBroadPhaseNeverChangesAResult) {
     EXPECT_EQ(a[i].q, b[i].q) << "particle " << i;
     EXPECT_EQ(a[i].resolver_iterations, b[i].resolver_iterations) << "particle " << i;
   }
-  std::vector<Eigen::Vector3d> peg;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      for (int k = -1; k <= 1; ++k) peg.emplace_back(0.1 * i, 0.1 * j, 0.1 * k);
-  auto robot = Body(World([](const Eigen::Vector3d& c) { return c.x() < 0.5 || c.y() < 0.5 || c.z() < 0.5; }), peg,
-                    model::RigidBodySpace::kSE3);
+  const std::vector<Eigen::Vector3d> peg = Peg();
+  auto robot = Body(World(kCorner), peg, model::RigidBodySpace::kSE3);
   Eigen::VectorXd start(7), target(7);
   start << 1.2, 1.3, 1.1, 0, 0, 0, 1;
   target << 0.3, 0.3, 0.3, 0, 0, 0, 1;
@@ -336,11 +340,10 @@ TEST(ContactSimulator, RejectsBadInputs) {
   PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(robot, nullptr, Params(2)), std::invalid_argument,
                                "controller has 2 axes, the robot 3");
   const grid::GridGeometry other(Eigen::Isometry3d::Identity(), kRes, grid::GridIndex(10, 10, 10));
-  auto other_sdf = std::make_shared<const grid::SignedDistanceField>(grid::BuildSignedDistanceField(
-      grid::VoxelGrid<std::uint8_t>(other, 0), [](std::uint8_t v) { return v != 0; }));
-  PLIANT_EXPECT_THROWS_MESSAGE(
-      ContactSimulator(robot, std::make_shared<const SurfaceNormalGrid>(other_sdf), Params(3)),
-      std::invalid_argument, "another grid");
+  auto other_sdf = std::make_shared<const grid::SignedDistanceField>(
+      grid::BuildSignedDistanceField(grid::VoxelGrid<std::uint8_t>(other, 0), [](std::uint8_t v) { return v != 0; }));
+  PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(robot, std::make_shared<const SurfaceNormalGrid>(other_sdf), Params(3)),
+                               std::invalid_argument, "another grid");
 }
 
 }  // namespace

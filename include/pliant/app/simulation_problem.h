@@ -20,12 +20,12 @@ namespace pliant::app {
 
 /// Everything `pliant simulate` and the simulator's users need from a scenario.
 struct SimulationProblem {
-  std::shared_ptr<const model::CostModel> robot;            ///< The body in the scenario's state space.
-  std::shared_ptr<const sim::ContactSimulator> simulator;   ///< Over the robot and the normals.
-  sim::AxisNoise noise;                                     ///< The scenario's noise (empty: none).
-  Eigen::VectorXd start;                                    ///< `[problem] start.*` as a configuration.
-  Eigen::VectorXd goal;                                     ///< `[problem] goal.*` as a configuration.
-  int particles = 24;                                       ///< `[pliant.sim] particles`.
+  std::shared_ptr<const model::CostModel> robot;           ///< The body in the scenario's state space.
+  std::shared_ptr<const sim::ContactSimulator> simulator;  ///< Over the robot and the normals.
+  sim::AxisNoise noise;                                    ///< The scenario's noise (empty: none).
+  Eigen::VectorXd start;                                   ///< `[problem] start.*` as a configuration.
+  Eigen::VectorXd goal;                                    ///< `[problem] goal.*` as a configuration.
+  int particles = 24;                                      ///< `[pliant.sim] particles`.
 };
 
 /// Builds the simulator of a rigid-body scenario (grid and body; mesh worlds as voxels).

@@ -22,11 +22,11 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/control/StatePropagator.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <Eigen/Core>
 
 #include <pliant/ompl_bridge/state_map.h>
 #include <pliant/sim/contact_simulator.h>

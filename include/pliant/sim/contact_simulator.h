@@ -55,17 +55,17 @@ namespace pliant::sim {
 /// Solver and controller settings (defaults: thesis App. B and the original solver, research
 /// notes §4.6; the PID gains have no default, they depend on the robot).
 struct ContactSimulatorParams {
-  PidParams controller;              ///< One entry per tangent axis of the robot.
-  double controller_frequency = 10.0;  ///< Control steps per simulated second, Hz, > 0.
-  double duration = 10.0;            ///< Simulated seconds per command (the planner's step duration), > 0.
-  double micro_step_cells = 0.125;   ///< Largest point motion per micro-step, cells, in (0, 1].
+  PidParams controller;                      ///< One entry per tangent axis of the robot.
+  double controller_frequency = 10.0;        ///< Control steps per simulated second, Hz, > 0.
+  double duration = 10.0;                    ///< Simulated seconds per command (the planner's step duration), > 0.
+  double micro_step_cells = 0.125;           ///< Largest point motion per micro-step, cells, in (0, 1].
   double collision_tolerance_cells = 0.001;  ///< Penetration allowed without contact, cells, >= 0.
-  int max_resolver_iterations = 25;  ///< Resolver iterations before a resolve fails, >= 1.
-  int scale_decay_interval = 5;      ///< The correction scale decays every this many iterations, >= 1.
-  double scale_decay = 0.5;          ///< Factor of each decay, in (0, 1].
-  double min_scale = 0.03125;        ///< Smallest correction scale, in (0, 1].
-  bool stop_on_resolve_failure = true;  ///< A failed resolve ends the motion (else: revert, continue).
-  bool allow_contacts = true;        ///< false: the first contact reverts the micro-step and ends the motion.
+  int max_resolver_iterations = 25;          ///< Resolver iterations before a resolve fails, >= 1.
+  int scale_decay_interval = 5;              ///< The correction scale decays every this many iterations, >= 1.
+  double scale_decay = 0.5;                  ///< Factor of each decay, in (0, 1].
+  double min_scale = 0.03125;                ///< Smallest correction scale, in (0, 1].
+  bool stop_on_resolve_failure = true;       ///< A failed resolve ends the motion (else: revert, continue).
+  bool allow_contacts = true;                ///< false: the first contact reverts the micro-step and ends the motion.
   /// Configuration distance (model::CostModel::Distance) at which the result counts as having
   /// reached the target. Default: two cells (the thesis' SE(2) goal threshold).
   std::optional<double> reached_distance;
@@ -80,7 +80,7 @@ struct ContactSimulatorParams {
   /// within 1.5 cells of a surface is reduced so that at most one cell of penetration remains,
   /// through the same stacked Jacobians. Off in the thesis' final configurations.
   bool contact_controller = false;
-  bool record_trajectory = false;    ///< Keep the configuration after every control step.
+  bool record_trajectory = false;  ///< Keep the configuration after every control step.
   /// Skip points that cannot touch material (clusters and cached bounds, decisions.md). It never
   /// changes a result; false tests every point at every step (for checking it, slower).
   bool broad_phase = true;
@@ -103,17 +103,17 @@ const char* StopName(SimulationStop stop);
 
 /// The outcome of one simulated command.
 struct SimulationResult {
-  Eigen::VectorXd q;           ///< Final configuration.
-  bool contact = false;        ///< Some point penetrated (and was resolved) at some time.
-  bool reached = false;        ///< Distance(q, target) <= reached_distance.
+  Eigen::VectorXd q;     ///< Final configuration.
+  bool contact = false;  ///< Some point penetrated (and was resolved) at some time.
+  bool reached = false;  ///< Distance(q, target) <= reached_distance.
   /// Not reached, and it cannot go on: the resolver failed, a forbidden contact stopped it, or
   /// the last control step touched material and moved no point more than stall_cells.
   bool stuck = false;
   SimulationStop stop = SimulationStop::kDuration;  ///< What ended the motion.
-  int control_steps = 0;       ///< Control steps run.
-  int micro_steps = 0;         ///< Micro-steps run.
-  int resolver_iterations = 0;  ///< Resolver iterations over all micro-steps.
-  int resolver_failures = 0;   ///< Failed resolves (> 1 only without stop_on_resolve_failure).
+  int control_steps = 0;                            ///< Control steps run.
+  int micro_steps = 0;                              ///< Micro-steps run.
+  int resolver_iterations = 0;                      ///< Resolver iterations over all micro-steps.
+  int resolver_failures = 0;                        ///< Failed resolves (> 1 only without stop_on_resolve_failure).
   /// The start and the configuration after every control step (record_trajectory only).
   std::vector<Eigen::VectorXd> trajectory;
 };
@@ -168,7 +168,7 @@ class ContactSimulator final {
   struct PointBounds {
     std::vector<double> lower, stamp;                  // per point
     std::vector<double> cluster_lower, cluster_stamp;  // per PointCluster
-    double travel = 0.0;  // Σ DisplacementBound over every change of q so far
+    double travel = 0.0;                               // Σ DisplacementBound over every change of q so far
   };
 
   // Points of every body at `poses` that penetrate deeper than the tolerance; `previous` (may be
@@ -204,9 +204,9 @@ class ContactSimulator final {
   // travelled `travel` metres less cannot penetrate now.
   bool CannotPenetrate(double value, double radius, double travel) const;
 
-  std::vector<int> point_offset_;                   // index of each body's first point in PointBounds
+  std::vector<int> point_offset_;                    // index of each body's first point in PointBounds
   std::vector<std::vector<PointCluster>> clusters_;  // per body
-  std::vector<int> cluster_points_;                 // point indices, cluster by cluster
+  std::vector<int> cluster_points_;                  // point indices, cluster by cluster
   int num_clusters_ = 0;
   int num_points_ = 0;
 };

@@ -27,8 +27,8 @@ namespace pliant::sim {
 /// Simulates `num_particles` commands toward `target`. `starts` holds one configuration per
 /// particle, or a single one that every particle starts from. Result i is particle i's.
 /// @throws std::invalid_argument for num_particles < 1, a starts count that is neither 1 nor
-///         num_particles, num_threads < 0, or what ContactSimulator::Simulate rejects (the first
-///         failing particle's error, after every thread has finished).
+///         num_particles, num_threads < 0, or what ContactSimulator::Simulate rejects (a failing
+///         particle's error, rethrown after every thread has finished).
 inline std::vector<SimulationResult> SimulateParticles(const ContactSimulator& simulator,
                                                        const std::vector<Eigen::VectorXd>& starts,
                                                        const Eigen::VectorXd& target, int num_particles,

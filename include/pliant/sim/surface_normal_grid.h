@@ -43,8 +43,8 @@ struct CellNormals {
   std::array<Eigen::Vector3f, 3> normals{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
   /// Entry directions (−normal) of box normals.
   std::array<Eigen::Vector3f, 3> entries{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
-  std::uint8_t count = 0;                  ///< Normals stored (0–3).
-  bool from_box = false;                   ///< Set by AddBox or AddTriangles (entries are meaningful).
+  std::uint8_t count = 0;  ///< Normals stored (0–3).
+  bool from_box = false;   ///< Set by AddBox or AddTriangles (entries are meaningful).
 };
 
 /// Normals of the filled cells of an SDF's grid (see the file comment).
