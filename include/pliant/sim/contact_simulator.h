@@ -30,6 +30,10 @@
 ///  - points outside the environment grid are in contact with the grid's boundary (depth: how
 ///    far outside, normal: inward), rather than reading whatever the field holds at its border.
 ///
+/// A broad phase (point clusters and cached SDF bounds, decisions.md) skips points that cannot
+/// touch material and never changes a result. The trilinear SDF rounds concave corners of free
+/// space: a body pressed into one rests up to about a third of a cell off it.
+///
 /// Every robot speaks through the one cost-model seam (model::CostModel: SE(2), SE(3) rigid
 /// bodies and arms alike); all of a body's material points take part (empty body points do
 /// not). Environment material of any kind is an obstacle: the simulator is rigid, compliance is
