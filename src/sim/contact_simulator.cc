@@ -261,12 +261,14 @@ Eigen::VectorXd ContactSimulator::SolvePointMotions(const Eigen::VectorXd& q,
   return Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(ws->J).solve(ws->c);
 }
 
-bool ContactSimulator::Resolve(const std::vector<Eigen::Isometry3d>& previous, Eigen::VectorXd* q, Workspace* ws,
-                               SimulationResult* result) const {
+bool ContactSimulator::Resolve(const std::vector<Eigen::Isometry3d>& previous, bool resolvable, Eigen::VectorXd* q,
+                               Workspace* ws, SimulationResult* result) const {
   double scale = 1.0;
   for (int it = 0;; ++it) {
-    ws->poses = robot_->BodyPoses(*q);
-    const bool resolvable = FindPenetrations(ws->poses, previous, &ws->penetrations, &ws->bounds);
+    if (it > 0) {  // the first test is the caller's
+      ws->poses = robot_->BodyPoses(*q);
+      resolvable = FindPenetrations(ws->poses, previous, &ws->penetrations, &ws->bounds);
+    }
     if (ws->penetrations.empty() && resolvable) return true;
     if (it >= params_.max_resolver_iterations) return false;
     ++result->resolver_iterations;
@@ -405,7 +407,7 @@ SimulationResult ContactSimulator::Simulate(const model::ConfigurationRef& start
         ended = true;
         break;
       }
-      if (Resolve(ws.previous, &q, &ws, &result)) continue;
+      if (Resolve(ws.previous, resolvable, &q, &ws, &result)) continue;
       ++result.resolver_failures;
       ws.Moved(*robot_, q, q_prev);
       q = q_prev;

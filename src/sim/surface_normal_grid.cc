@@ -13,6 +13,31 @@
 
 namespace pliant::sim {
 
+namespace {
+
+// Calls visit(cell, slot) for every filled cell (slot >= 0) whose index lies in the grid-frame
+// box [lo_G, hi_G] (in cell units) grown by `margin` cells.
+template <typename Visit>
+void VisitFilledCells(const grid::GridGeometry& g, const std::vector<std::int32_t>& slots, const Eigen::Vector3d& lo_G,
+                      const Eigen::Vector3d& hi_G, double margin, Visit&& visit) {
+  grid::GridIndex first, last;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double from = std::floor(lo_G[axis] - margin), to = std::ceil(hi_G[axis] + margin);
+    if (to < 0.0 || from > g.dims()[axis] - 1.0) return;  // misses the grid
+    first[axis] = static_cast<int>(std::clamp(from, 0.0, g.dims()[axis] - 1.0));
+    last[axis] = static_cast<int>(std::clamp(to, 0.0, g.dims()[axis] - 1.0));
+  }
+  for (int k = first.z(); k <= last.z(); ++k)
+    for (int j = first.y(); j <= last.y(); ++j)
+      for (int i = first.x(); i <= last.x(); ++i) {
+        const grid::GridIndex cell(i, j, k);
+        const std::int32_t slot = slots[static_cast<std::size_t>(g.LinearIndex(cell))];
+        if (slot >= 0) visit(cell, slot);
+      }
+}
+
+}  // namespace
+
 SurfaceNormalGrid::SurfaceNormalGrid(std::shared_ptr<const grid::SignedDistanceField> sdf) : sdf_(std::move(sdf)) {
   PLIANT_THROW_UNLESS(sdf_ != nullptr, "SurfaceNormalGrid: the SDF is null");
   const grid::GridGeometry& g = sdf_->geometry();
@@ -62,37 +87,27 @@ void SurfaceNormalGrid::AddBox(const Eigen::Isometry3d& X_WB, const Eigen::Vecto
     lo = lo.cwiseMin(p_G);
     hi = hi.cwiseMax(p_G);
   }
-  grid::GridIndex first, last;
-  for (int axis = 0; axis < 3; ++axis) {
-    first[axis] = static_cast<int>(std::clamp(std::floor(lo[axis]) - 1.0, 0.0, g.dims()[axis] - 1.0));
-    last[axis] = static_cast<int>(std::clamp(std::ceil(hi[axis]) + 1.0, 0.0, g.dims()[axis] - 1.0));
-  }
-  for (int k = first.z(); k <= last.z(); ++k)
-    for (int j = first.y(); j <= last.y(); ++j)
-      for (int i = first.x(); i <= last.x(); ++i) {
-        const grid::GridIndex c(i, j, k);
-        const std::int32_t slot = slot_[static_cast<std::size_t>(g.LinearIndex(c))];
-        if (slot < 0) continue;
-        const Eigen::Vector3d p_B = X_BW * g.CellCenter(c);
-        if (((p_B.cwiseAbs() - half_extents).array() > slack).any()) continue;  // outside the box
-        CellNormals cell;
-        cell.from_box = true;
-        for (int axis = 0; axis < 3; ++axis) {
-          if (std::abs(p_B[axis]) < half_extents[axis] - band) continue;
-          const double side = p_B[axis] < 0.0 ? -1.0 : 1.0;
-          const Eigen::Vector3d n_W = X_WB.linear().col(axis) * side;
-          // A face is a surface only where free space lies beyond it: not on the grid's
-          // boundary, not against other material (a wall box inside a fill, a carved box's rim).
-          Eigen::Vector3d on_face_B = p_B;
-          on_face_B[axis] = side * half_extents[axis];
-          const std::optional<grid::GridIndex> beyond = g.WorldToIndex(X_WB * on_face_B + 0.5 * g.resolution() * n_W);
-          if (!beyond || !(sdf_->distances().at(*beyond) > 0.0f)) continue;
-          cell.normals[cell.count] = n_W.cast<float>();
-          cell.entries[cell.count] = (-n_W).cast<float>();
-          ++cell.count;
-        }
-        if (cell.count > 0) cells_[static_cast<std::size_t>(slot)] = cell;
-      }
+  VisitFilledCells(g, slot_, lo, hi, 1.0, [&](const grid::GridIndex& c, std::int32_t slot) {
+    const Eigen::Vector3d p_B = X_BW * g.CellCenter(c);
+    if (((p_B.cwiseAbs() - half_extents).array() > slack).any()) return;  // outside the box
+    CellNormals cell;
+    cell.from_box = true;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(p_B[axis]) < half_extents[axis] - band) continue;
+      const double side = p_B[axis] < 0.0 ? -1.0 : 1.0;
+      const Eigen::Vector3d n_W = X_WB.linear().col(axis) * side;
+      // A face is a surface only where free space lies beyond it: not on the grid's
+      // boundary, not against other material (a wall box inside a fill, a carved box's rim).
+      Eigen::Vector3d on_face_B = p_B;
+      on_face_B[axis] = side * half_extents[axis];
+      const std::optional<grid::GridIndex> beyond = g.WorldToIndex(X_WB * on_face_B + 0.5 * g.resolution() * n_W);
+      if (!beyond || !(sdf_->distances().at(*beyond) > 0.0f)) continue;
+      cell.normals[cell.count] = n_W.cast<float>();
+      cell.entries[cell.count] = (-n_W).cast<float>();
+      ++cell.count;
+    }
+    if (cell.count > 0) cells_[static_cast<std::size_t>(slot)] = cell;
+  });
 }
 
 namespace {
@@ -143,33 +158,18 @@ void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
       lo = lo.cwiseMin(v_G);
       hi = hi.cwiseMax(v_G);
     }
-    grid::GridIndex first, last;
-    bool outside = false;
-    for (int axis = 0; axis < 3; ++axis) {
-      const double from = std::floor(lo[axis] - 1.5), to = std::ceil(hi[axis] + 1.5);
-      if (to < 0.0 || from > g.dims()[axis] - 1.0) outside = true;
-      first[axis] = static_cast<int>(std::clamp(from, 0.0, g.dims()[axis] - 1.0));
-      last[axis] = static_cast<int>(std::clamp(to, 0.0, g.dims()[axis] - 1.0));
-    }
-    if (outside) continue;
-    for (int k = first.z(); k <= last.z(); ++k)
-      for (int j = first.y(); j <= last.y(); ++j)
-        for (int i = first.x(); i <= last.x(); ++i) {
-          const grid::GridIndex cell(i, j, k);
-          const std::int32_t slot = slot_[static_cast<std::size_t>(g.LinearIndex(cell))];
-          if (slot < 0) continue;
-          const Eigen::Vector3d centre = g.CellCenter(cell);
-          const double distance = (ClosestPointOnTriangle(centre, a, b, c) - centre).norm();
-          if (distance > band) continue;
-          std::vector<Near>& list = near[slot];
-          auto same =
-              std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
-          if (same != list.end()) {
-            same->distance = std::min(same->distance, distance);
-            continue;
-          }
-          list.push_back(Near{distance, normal});
-        }
+    VisitFilledCells(g, slot_, lo, hi, 1.5, [&](const grid::GridIndex& cell, std::int32_t slot) {
+      const Eigen::Vector3d centre = g.CellCenter(cell);
+      const double distance = (ClosestPointOnTriangle(centre, a, b, c) - centre).norm();
+      if (distance > band) return;
+      std::vector<Near>& list = near[slot];
+      auto same = std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
+      if (same != list.end()) {
+        same->distance = std::min(same->distance, distance);
+      } else {
+        list.push_back(Near{distance, normal});
+      }
+    });
   }
   for (auto& [slot, list] : near) {
     std::sort(list.begin(), list.end(), [](const Near& x, const Near& y) { return x.distance < y.distance; });

@@ -181,7 +181,8 @@ class ContactSimulator final {
   bool FindPenetrations(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& previous,
                         std::vector<Penetration>* out, PointBounds* bounds = nullptr) const;
   // Pushes q out of material (see the file comment); returns false if the resolve failed.
-  bool Resolve(const std::vector<Eigen::Isometry3d>& previous, Eigen::VectorXd* q, Workspace* ws,
+  // ws->poses and ws->penetrations (and `resolvable`) are the caller's test of q.
+  bool Resolve(const std::vector<Eigen::Isometry3d>& previous, bool resolvable, Eigen::VectorXd* q, Workspace* ws,
                SimulationResult* result) const;
   // The §4.5 adjustment of a control step's tangent displacement `step` at q.
   Eigen::VectorXd ContactControllerAdjustment(const Eigen::VectorXd& q, const Eigen::VectorXd& step,
