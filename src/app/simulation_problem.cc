@@ -5,18 +5,45 @@
 
 #include <utility>
 
+#include <pliant/collision/articulated_collision_checker.h>
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/io/scenario_assets.h>
+#include <pliant/model/articulated_cost_model.h>
 #include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/sim/surface_normal_grid.h>
 
 namespace pliant::app {
+namespace {
+
+const io::ScenarioSimulation& Settings(const std::optional<io::ScenarioSimulation>& simulation,
+                                       const std::string& source) {
+  if (!simulation)
+    throw io::ConfigError(source + ": the scenario has no [pliant.sim] section (the simulator's controller)", source,
+                          0);
+  return *simulation;
+}
+
+// The SDF pass, then the exact normals of every material box (grown by the padding).
+std::shared_ptr<sim::SurfaceNormalGrid> ShapeNormals(const deform::DeformationCostModel& environment,
+                                                     const io::Scenario& scenario) {
+  auto normals = std::make_shared<sim::SurfaceNormalGrid>(environment.sdf_ptr());
+  const double padding = scenario.grid ? scenario.grid->padding : 0.0;
+  for (const deform::MaterialShape& shape : scenario.environment_shapes)
+    if (shape.kind == deform::ShapeKind::kBox && shape.material.is_material())
+      normals->AddBox(shape.pose, 0.5 * shape.size + Eigen::Vector3d::Constant(padding));
+  return normals;
+}
+
+void CopySettings(const io::ScenarioSimulation& settings, SimulationProblem* problem) {
+  problem->noise = settings.noise;
+  problem->noise_model = settings.noise_model;
+  problem->particles = settings.particles;
+}
+
+}  // namespace
 
 SimulationProblem MakeSimulationProblem(const io::Scenario& scenario) {
-  if (!scenario.simulation)
-    throw io::ConfigError(scenario.source + ": the scenario has no [pliant.sim] section (the simulator's controller)",
-                          scenario.source, 0);
-  const io::ScenarioSimulation& settings = *scenario.simulation;
+  const io::ScenarioSimulation& settings = Settings(scenario.simulation, scenario.source);
   deform::DeformationCostModelParams params;
   params.out_of_bounds = io::ScenarioOutOfBounds(scenario);
   const io::ScenarioAssets assets = io::LoadScenarioAssets(scenario);
@@ -24,22 +51,67 @@ SimulationProblem MakeSimulationProblem(const io::Scenario& scenario) {
       std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params);
   const model::RigidBodyPoseMap map(scenario.problem.state_space);
   SimulationProblem problem;
+  problem.name = scenario.problem.name;
   problem.robot = std::make_shared<const model::RigidBodyCostModel>(environment_model, map);
-
-  auto normals = std::make_shared<sim::SurfaceNormalGrid>(environment_model->sdf_ptr());
-  const double padding = scenario.grid ? scenario.grid->padding : 0.0;
-  for (const deform::MaterialShape& shape : scenario.environment_shapes)
-    if (shape.kind == deform::ShapeKind::kBox && shape.material.is_material())
-      normals->AddBox(shape.pose, 0.5 * shape.size + Eigen::Vector3d::Constant(padding));
+  std::shared_ptr<sim::SurfaceNormalGrid> normals = ShapeNormals(*environment_model, scenario);
   if (assets.meshes)  // mesh worlds: every material group's triangles
     for (const auto& [material, mesh_W] : assets.meshes->world_groups)
       if (material.is_material() && mesh_W.num_triangles() > 0) normals->AddTriangles(mesh_W);
   problem.simulator = std::make_shared<const sim::ContactSimulator>(problem.robot, std::move(normals), settings.params);
-  problem.noise = settings.noise;
+  CopySettings(settings, &problem);
   problem.start = map.FromPose(scenario.problem.start.ToIsometry());
   problem.goal = map.FromPose(scenario.problem.goal.ToIsometry());
-  problem.particles = settings.particles;
+  switch (scenario.problem.state_space) {
+    case model::RigidBodySpace::kTranslation3:
+      problem.coordinates = {"x", "y", "z"};
+      break;
+    case model::RigidBodySpace::kSE2:
+      problem.coordinates = {"x", "y", "theta"};
+      break;
+    case model::RigidBodySpace::kSE3:
+      problem.coordinates = {"x", "y", "z", "qx", "qy", "qz", "qw"};
+      problem.quaternion = true;
+      break;
+  }
   return problem;
+}
+
+SimulationProblem MakeSimulationProblem(const io::RobotScenario& scenario) {
+  const io::ScenarioSimulation& settings = Settings(scenario.simulation, scenario.source);
+  auto tree = std::make_shared<const model::KinematicTree>(io::LoadScenarioRobot(scenario));
+  const model::ArticulatedPointBody bodies = io::BuildRobotBodies(scenario, *tree);
+  // Every shape in the grid: the simulator has no exact rigid checks.
+  const auto environment = io::BuildEnvironment(scenario.environment);
+  auto robot = std::make_shared<const model::ArticulatedCostModel>(tree, bodies, environment);
+
+  sim::ContactSimulatorParams params = settings.params;
+  if (scenario.robot.self_collision) {
+    std::vector<bool> has_points(static_cast<std::size_t>(tree->num_links()));
+    for (int l = 0; l < tree->num_links(); ++l)
+      has_points[static_cast<std::size_t>(l)] = robot->body_model(l) != nullptr;
+    params.self_collision_pairs =
+        collision::ComputeSelfCollisionPairs(*tree, has_points, scenario.robot.self_collision_ignore);
+  }
+  SimulationProblem problem;
+  problem.name = scenario.name;
+  problem.robot = robot;
+  problem.simulator = std::make_shared<const sim::ContactSimulator>(
+      robot, ShapeNormals(robot->environment_model(), scenario.environment), std::move(params));
+  CopySettings(settings, &problem);
+  problem.start = scenario.start_q;
+  problem.goal = scenario.goal_q;
+  for (int k = 0; k < tree->num_positions(); ++k)
+    problem.coordinates.push_back(tree->joint(tree->position_joint(k)).name);
+  problem.trace_body = scenario.tools.empty() ? 0 : tree->FindLink(scenario.tools.front().link);
+  if (scenario.tools.empty())
+    for (int l = 0; l < tree->num_links(); ++l)
+      if (robot->body_model(l) != nullptr) problem.trace_body = l;
+  return problem;
+}
+
+SimulationProblem LoadSimulationProblem(const std::string& path, const std::vector<std::string>& overrides) {
+  if (io::IsRobotScenario(path)) return MakeSimulationProblem(io::LoadRobotScenario(path, overrides));
+  return MakeSimulationProblem(io::LoadScenario(path, overrides));
 }
 
 }  // namespace pliant::app

@@ -14,7 +14,6 @@
 
 #include <pliant/app/simulation_problem.h>
 #include <pliant/core/parallel_for.h>
-#include <pliant/io/scenario.h>
 #include <pliant/sim/simulate_particles.h>
 
 #include "cli_support.h"
@@ -25,31 +24,19 @@
 namespace pliant::cli {
 namespace {
 
-// Configuration coordinates' names, as --from/--to and particles.csv spell them.
-std::vector<std::string> CoordinateNames(model::RigidBodySpace space) {
-  switch (space) {
-    case model::RigidBodySpace::kTranslation3:
-      return {"x", "y", "z"};
-    case model::RigidBodySpace::kSE2:
-      return {"x", "y", "theta"};
-    case model::RigidBodySpace::kSE3:
-      return {"x", "y", "z", "qx", "qy", "qz", "qw"};
-  }
-  return {};
-}
-
-// --from / --to: the coordinates of the scenario's space (an SE(3) quaternion is normalised).
-Eigen::VectorXd ParseConfiguration(const std::string& option, const std::string& text, model::RigidBodySpace space) {
+// --from / --to: one number per coordinate of the problem (an SE(3) quaternion is normalised).
+Eigen::VectorXd ParseConfiguration(const std::string& option, const std::string& text,
+                                   const app::SimulationProblem& problem) {
   const std::vector<double> v = ParseNumberList(option, text);
-  const std::vector<std::string> names = CoordinateNames(space);
+  const std::vector<std::string>& names = problem.coordinates;
   if (v.size() != names.size()) {
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ",") + n;
-    throw ArgumentError(option + " '" + text + "': a " + model::ToString(space) + " configuration has " +
+    throw ArgumentError(option + " '" + text + "': a configuration of " + problem.name + " has " +
                         std::to_string(names.size()) + " coordinates (" + list + "), got " + std::to_string(v.size()));
   }
   Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-  if (space == model::RigidBodySpace::kSE3) {
+  if (problem.quaternion) {
     const double norm = q.tail<4>().norm();
     if (!(norm > 1e-9)) throw ArgumentError(option + " '" + text + "': the quaternion qx,qy,qz,qw is zero");
     q.tail<4>() /= norm;
@@ -86,7 +73,7 @@ void WriteParticlesCsv(const std::vector<sim::SimulationResult>& results, const 
   }
 }
 
-// Top, front and side views: the body origin's trajectory of (at most 100) particles and the
+// Top, front and side views: the traced body origin's trajectory of (at most 100) particles and the
 // body's outline at each one's end.
 void WriteTrajectoriesSvg(const app::SimulationProblem& problem, const std::vector<sim::SimulationResult>& results,
                           const std::string& title, std::ostream& out) {
@@ -95,7 +82,8 @@ void WriteTrajectoriesSvg(const app::SimulationProblem& problem, const std::vect
   std::vector<std::vector<Eigen::Vector3d>> traces, outlines;
   for (std::size_t i = 0; i < results.size(); i += stride) {
     traces.emplace_back();
-    for (const Eigen::VectorXd& q : results[i].trajectory) traces.back().push_back(robot.BodyPoses(q)[0].translation());
+    for (const Eigen::VectorXd& q : results[i].trajectory)
+      traces.back().push_back(robot.BodyPoses(q)[static_cast<std::size_t>(problem.trace_body)].translation());
     outlines.emplace_back();
     const std::vector<Eigen::Isometry3d> poses = robot.BodyPoses(results[i].q);
     for (int b = 0; b < robot.num_bodies(); ++b)
@@ -111,11 +99,10 @@ void WriteTrajectoriesSvg(const app::SimulationProblem& problem, const std::vect
 int RunSimulate(const SimulateOptions& options) {
   std::vector<std::string> defines = options.defines;
   if (!options.noise.empty()) defines.push_back("pliant.sim:noise=" + options.noise);
-  const io::Scenario scenario = io::LoadScenario(options.scenario, defines);
-  const app::SimulationProblem problem = app::MakeSimulationProblem(scenario);
-  const model::RigidBodySpace space = scenario.problem.state_space;
-  const Eigen::VectorXd from = options.from.empty() ? problem.start : ParseConfiguration("--from", options.from, space);
-  const Eigen::VectorXd to = options.to.empty() ? problem.goal : ParseConfiguration("--to", options.to, space);
+  const app::SimulationProblem problem = app::LoadSimulationProblem(options.scenario, defines);
+  const Eigen::VectorXd from =
+      options.from.empty() ? problem.start : ParseConfiguration("--from", options.from, problem);
+  const Eigen::VectorXd to = options.to.empty() ? problem.goal : ParseConfiguration("--to", options.to, problem);
   const int particles = options.particles > 0 ? options.particles : problem.particles;
   const int threads = options.threads > 0 ? options.threads : core::HardwareThreads();
 
@@ -138,9 +125,9 @@ int RunSimulate(const SimulateOptions& options) {
   std::sort(distances.begin(), distances.end());
   const double n = static_cast<double>(particles);
   const double spread = Spread(*problem.robot, results);
-  const std::string noise = scenario.simulation->noise_model;
+  const std::string& noise = problem.noise_model;
 
-  nlohmann::json result = {{"scenario", scenario.problem.name},
+  nlohmann::json result = {{"scenario", problem.name},
                            {"scenario_file", options.scenario},
                            {"particles", particles},
                            {"noise", noise},
@@ -157,12 +144,12 @@ int RunSimulate(const SimulateOptions& options) {
                            {"simulations_per_second", seconds > 0.0 ? n / seconds : 0.0}};
   if (!options.out_dir.empty()) {
     CreateOutputFolder(options.out_dir);
-    const std::vector<std::string> names = CoordinateNames(space);
-    WriteFileAtomically(options.out_dir + "/particles.csv",
-                        [&](std::ostream& out) { WriteParticlesCsv(results, names, *problem.robot, to, out); });
+    WriteFileAtomically(options.out_dir + "/particles.csv", [&](std::ostream& out) {
+      WriteParticlesCsv(results, problem.coordinates, *problem.robot, to, out);
+    });
     std::ostringstream title;
-    title << scenario.problem.name << ": " << particles << " particles, noise " << noise << ", reached " << reached
-          << ", stuck " << stuck;
+    title << problem.name << ": " << particles << " particles, noise " << noise << ", reached " << reached << ", stuck "
+          << stuck;
     WriteFileAtomically(options.out_dir + "/trajectories.svg",
                         [&](std::ostream& out) { WriteTrajectoriesSvg(problem, results, title.str(), out); });
     result["out_dir"] = options.out_dir;
@@ -171,7 +158,7 @@ int RunSimulate(const SimulateOptions& options) {
     std::cout << result.dump() << std::endl;
     return 0;
   }
-  std::cout << "scenario   " << scenario.problem.name << " (" << options.scenario << ")\n"
+  std::cout << "scenario   " << problem.name << " (" << options.scenario << ")\n"
             << "particles  " << particles << ", noise " << noise << ", seed " << options.seed << ", " << threads
             << " threads\n"
             << "reached    " << reached << " (" << FormatNumber(100.0 * reached / n) << " %)\n"

@@ -92,7 +92,8 @@ void ReadRobotSection(const IniSection& s, const fs::path& file_dir, RobotSectio
   if (const IniEntry* e = s.Find("self_collision")) robot->self_collision = e->AsBool();
   if (const IniEntry* e = s.Find("self_collision.ignore")) ReadIgnoredPairs(*e, robot);
   if (const IniEntry* e = s.Find("rigid_environment"))
-    robot->rigid_environment = e->AsChoice({"exact", "voxel"}) == 0 ? RigidEnvironment::kExact : RigidEnvironment::kVoxel;
+    robot->rigid_environment =
+        e->AsChoice({"exact", "voxel"}) == 0 ? RigidEnvironment::kExact : RigidEnvironment::kVoxel;
   s.CheckAllConsumed();
 }
 
@@ -112,7 +113,8 @@ void CheckExactEnvironment(const IniFile& ini, const RobotScenario& scenario,
       if (!(shapes[j].material == deform::DeformationVoxel::Empty())) continue;
       const Eigen::AlignedBox3d overlap = rigid.intersection(deform::ShapeBounds(shapes[j], 0.0));
       if (!overlap.isEmpty() && (overlap.sizes().array() > 0.0).all())
-        sections[j]->Fail("carves rigid shape '" + shapes[i].name + "', which [pliant.robot] rigid_environment = exact "
+        sections[j]->Fail("carves rigid shape '" + shapes[i].name +
+                          "', which [pliant.robot] rigid_environment = exact "
                           "checks as a solid mesh (set rigid_environment = voxel to carve it in the grid)");
     }
   }
@@ -120,8 +122,32 @@ void CheckExactEnvironment(const IniFile& ini, const RobotScenario& scenario,
   const IniSection& robot = ini.GetSection(kRobotSection);
   for (const IniEntry& e : robot.entries())
     if ((e.key == "material" || e.key.rfind("material.", 0) == 0) && AsMaterial(e).deformability > 0.0f)
-      e.Fail("a deformable link is judged by the voxel grid only, but rigid_environment = exact takes the rigid "
-             "shapes out of the grid (set rigid_environment = voxel)");
+      e.Fail(
+          "a deformable link is judged by the voxel grid only, but rigid_environment = exact takes the rigid "
+          "shapes out of the grid (set rigid_environment = voxel)");
+}
+
+// `[pliant.tool.box.NAME]` / `[pliant.tool.cylinder.NAME]`: a shape section plus `link`.
+void ReadTools(const IniFile& ini, RobotScenario* scenario) {
+  constexpr const char* kBox = "pliant.tool.box.";
+  constexpr const char* kCylinder = "pliant.tool.cylinder.";
+  for (const IniSection* s : ini.SectionsWithPrefix("pliant.tool.")) {
+    const bool box = s->name().rfind(kBox, 0) == 0;
+    if (!box && s->name().rfind(kCylinder, 0) != 0)
+      s->Fail("is not a tool shape (known: pliant.tool.box.NAME, pliant.tool.cylinder.NAME)");
+    RobotTool tool;
+    const IniEntry& link = s->Get("link");
+    link.MarkConsumed();
+    tool.link = link.AsString();
+    tool.entry = link;
+    tool.shape = internal::ReadScenarioShape(*s, box ? kBox : kCylinder,
+                                             box ? deform::ShapeKind::kBox : deform::ShapeKind::kCylinder,
+                                             scenario->environment);
+    if (tool.shape.material == deform::DeformationVoxel::Empty())
+      s->Get("material").Fail("a tool must be material (it is part of the robot)");
+    tool.shape.material.object_id = 0;  // the robot's own id
+    scenario->tools.push_back(std::move(tool));
+  }
 }
 
 }  // namespace
@@ -159,6 +185,10 @@ RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::
   internal::ReadPliantSections(ini, internal::ScenarioKind::kRobot, &scenario.environment, &shape_sections);
   if (scenario.robot.rigid_environment == RigidEnvironment::kExact)
     CheckExactEnvironment(ini, scenario, shape_sections);
+  ReadTools(ini, &scenario);
+  if (const IniSection* sim = ini.FindSection("pliant.sim"))
+    scenario.simulation =
+        ReadScenarioSimulation(*sim, static_cast<int>(scenario.start_q.size()), scenario.threshold, file_dir.string());
   ini.CheckAllConsumed();
   return scenario;
 }
@@ -187,6 +217,11 @@ model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario) {
     if (tree.FindLink(m.link) < 0) {
       if (m.entry) m.entry->Fail(no_link(m.link));
       throw ConfigError(scenario.source + ": material." + m.link + ": " + no_link(m.link), scenario.source, 0);
+    }
+  for (const RobotTool& tool : scenario.tools)
+    if (tree.FindLink(tool.link) < 0) {
+      if (tool.entry) tool.entry->Fail(no_link(tool.link));
+      throw ConfigError(scenario.source + ": tool " + tool.shape.name + ": " + no_link(tool.link), scenario.source, 0);
     }
   return tree;
 }
@@ -232,6 +267,14 @@ std::vector<model::TriangleMesh> LinkCollisionMeshes(const RobotScenario& scenar
     for (const model::CollisionGeometry& g : tree.link(l).collisions)
       if (g.type != model::GeometryType::kMesh) model::AppendMesh(model::MakeGeometryMesh(g), &meshes[i]);
   }
+  // Rigid tools join their link's exact checks (a soft tool, like a soft link, is the grid's).
+  for (const RobotTool& tool : scenario.tools) {
+    const int l = tree.FindLink(tool.link);
+    PLIANT_THROW_UNLESS(l >= 0, "LoadLinkCollisionMeshes: tool " << tool.shape.name << ": robot '" << tree.name()
+                                                                 << "' has no link '" << tool.link << "'");
+    if (tool.shape.material.deformability == 0.0f)
+      model::AppendMesh(model::MakeShapeMesh(tool.shape), &meshes[static_cast<std::size_t>(l)]);
+  }
   return meshes;
 }
 
@@ -260,12 +303,14 @@ model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, cons
       s.material = material;
       shapes.push_back(s);
     }
+    for (const RobotTool& tool : scenario.tools)
+      if (tool.link == link.name) shapes.push_back(tool.shape);
     std::vector<Eigen::Vector3d> points;
     std::vector<deform::DeformationVoxel> voxels;
     auto append = [&](const deform::PointBody& b) {
       for (int i = 0; i < b.size(); ++i) {
         points.push_back(b.point(i));
-        voxels.push_back(material);
+        voxels.push_back(b.material(i));
       }
     };
     if (mesh_files_L[l].num_triangles() > 0) append(model::SampleMeshBody(mesh_files_L[l], resolution, material));

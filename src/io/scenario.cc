@@ -24,6 +24,7 @@ constexpr const char* kMaterialPrefix = "pliant.material.";
 constexpr const char* kBoxPrefix = "pliant.box.";
 constexpr const char* kCylinderPrefix = "pliant.cylinder.";
 constexpr const char* kBodyBoxPrefix = "pliant.body.box.";
+constexpr const char* kToolPrefix = "pliant.tool.";
 constexpr const char* kBodyCylinderPrefix = "pliant.body.cylinder.";
 
 bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
@@ -61,6 +62,12 @@ void CheckCells(const IniEntry& blame, const Eigen::Vector3i& dims, std::size_t 
 
 using MaterialMap = std::map<std::string, deform::DeformationVoxel>;
 
+MaterialMap MaterialsByName(const Scenario& scenario) {
+  MaterialMap by_name{{kEmptyMaterialName, deform::DeformationVoxel::Empty()}};
+  for (const ScenarioMaterial& m : scenario.materials) by_name.emplace(m.name, m.voxel);
+  return by_name;
+}
+
 void ReadMaterials(const IniFile& ini, Scenario* scenario, MaterialMap* by_name) {
   std::vector<const IniSection*> sections = ini.SectionsWithPrefix(kMaterialPrefix);
   std::vector<bool> explicit_id(sections.size(), false);
@@ -97,8 +104,7 @@ void ReadMaterials(const IniFile& ini, Scenario* scenario, MaterialMap* by_name)
     while (used_ids.count(next) > 0) ++next;
     scenario->materials[i].voxel.object_id = next++;
   }
-  by_name->emplace(kEmptyMaterialName, deform::DeformationVoxel::Empty());
-  for (const ScenarioMaterial& m : scenario->materials) by_name->emplace(m.name, m.voxel);
+  *by_name = MaterialsByName(*scenario);
 }
 
 // ---------------------------------------------------------------------------------- shapes
@@ -187,7 +193,8 @@ ScenarioGrid ReadGrid(const IniSection& s) {
     const Eigen::Vector3d lo = internal::AsVector3d(s.Get("min"));
     const Eigen::Vector3d hi = internal::AsVector3d(s.Get("max"));
     if (!(hi.array() > lo.array()).all()) max->Fail("max must exceed min " + Vec(lo) + " on every axis");
-    if (const IniEntry* origin = s.Find("origin")) origin->Fail("origin cannot be combined with min/max (origin = min)");
+    if (const IniEntry* origin = s.Find("origin"))
+      origin->Fail("origin cannot be combined with min/max (origin = min)");
     if (const IniEntry* rpy = s.Find("rpy")) rpy->Fail("rpy cannot be combined with min/max (use origin and dims)");
     g.X_WG.translation() = lo;
     for (int a = 0; a < 3; ++a) {
@@ -268,6 +275,11 @@ void CheckBodyLattice(const IniSection& body_section, const ScenarioBody& b, std
 
 namespace internal {
 
+deform::MaterialShape ReadScenarioShape(const IniSection& section, const std::string& prefix, deform::ShapeKind kind,
+                                        const Scenario& scenario) {
+  return ReadShape(section, prefix, kind, MaterialsByName(scenario));
+}
+
 void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenario,
                         std::vector<const IniSection*>* shape_sections) {
   const bool robot = kind == ScenarioKind::kRobot;
@@ -276,29 +288,30 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
   if (!robot) scenario->meshes = ReadMeshes(ini, scenario->problem, materials);
 
   const IniSection* grid = ini.FindSection("pliant.grid");
-  if (grid != nullptr) scenario->grid = ReadGrid(*grid);
+  if (grid != nullptr)
+    scenario->grid = ReadGrid(*grid);
   else if (robot || scenario->problem.world.empty())
     throw ConfigError(ini.name() + ": missing required section [pliant.grid]" +
                           (robot ? std::string() : std::string(" (or a mesh 'world' in [problem])")),
                       ini.name(), 0);
-  const std::size_t max_bytes = scenario->grid ? scenario->grid->max_memory_bytes
-                                               : static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;
+  const std::size_t max_bytes =
+      scenario->grid ? scenario->grid->max_memory_bytes : static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;
 
   const IniSection* body = ini.FindSection("pliant.body");
   if (body != nullptr && !robot) scenario->body = ReadBodySection(*body);
 
-  if (const IniSection* sim_section = ini.FindSection("pliant.sim")) {
-    if (robot) sim_section->Fail("is not supported in robot scenarios yet");
-    scenario->simulation = ReadScenarioSimulation(
-        *sim_section, model::RigidBodyPoseMap(scenario->problem.state_space).num_velocities(),
-        scenario->problem.threshold, std::filesystem::path(ini.name()).parent_path().string());
+  // A robot's [pliant.sim] needs its axis count (start.q): LoadRobotScenario reads it.
+  if (const IniSection* sim_section = robot ? nullptr : ini.FindSection("pliant.sim")) {
+    scenario->simulation =
+        ReadScenarioSimulation(*sim_section, model::RigidBodyPoseMap(scenario->problem.state_space).num_velocities(),
+                               scenario->problem.threshold, std::filesystem::path(ini.name()).parent_path().string());
   }
 
   // Every other [pliant.*] section, in file order: shapes, or an error naming what is known.
   for (const IniSection* s : ini.SectionsWithPrefix("pliant.")) {
     const std::string& name = s->name();
     if (name == "pliant.grid" || name == "pliant.sim" || StartsWith(name, kMaterialPrefix)) continue;
-    if (robot && name == "pliant.robot") continue;  // the caller's
+    if (robot && (name == "pliant.robot" || StartsWith(name, kToolPrefix))) continue;  // the caller's
     const bool body_section = name == "pliant.body" || StartsWith(name, "pliant.body.");
     const bool mesh_section = name == "pliant.mesh" || StartsWith(name, "pliant.mesh.");
     if (robot && (body_section || mesh_section))
@@ -319,7 +332,8 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
     } else {
       throw ConfigError(ini.name() + ":" + std::to_string(s->line()) + ": unknown section [" + name + "] (known: " +
                             (robot ? "pliant.robot, pliant.grid, pliant.material.NAME, pliant.box.NAME, "
-                                     "pliant.cylinder.NAME)"
+                                     "pliant.cylinder.NAME, pliant.tool.box.NAME, pliant.tool.cylinder.NAME, "
+                                     "pliant.sim)"
                                    : "pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
                                      "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
                                      "pliant.mesh.NODE, pliant.sim)"),

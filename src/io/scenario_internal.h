@@ -47,6 +47,12 @@ enum class ScenarioKind { kRigidBody, kRobot };
 void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenario,
                         std::vector<const IniSection*>* shape_sections = nullptr);
 
+/// Reads one shape section named `prefix` + NAME (center/size or min/max, radius/length, rpy,
+/// material: one of scenario.materials or `empty`), as the environment's shapes are read.
+/// Keys the caller reads itself must be marked consumed first. @throws ConfigError.
+deform::MaterialShape ReadScenarioShape(const IniSection& section, const std::string& prefix, deform::ShapeKind kind,
+                                        const Scenario& scenario);
+
 /// Reads the [problem] section (scenario_problem.cc). @throws ConfigError.
 ScenarioProblem ReadProblem(const IniSection& section);
 

@@ -11,6 +11,8 @@
 #include <Eigen/QR>
 
 #include <pliant/core/error.h>
+#include <pliant/grid/signed_distance_field.h>
+#include <pliant/grid/voxel_grid.h>
 
 namespace pliant::sim {
 
@@ -117,6 +119,112 @@ ContactSimulator::ContactSimulator(std::shared_ptr<const model::CostModel> robot
     BuildClusters(m->body(), std::move(material), b);
     num_points_ += m->body().size();
   }
+  BuildBodyFields();
+}
+
+void ContactSimulator::BuildBodyFields() {
+  const int n = robot_->num_bodies();
+  body_fields_.resize(static_cast<std::size_t>(n));
+  for (const auto& [a, b] : params_.self_collision_pairs) {
+    PLIANT_THROW_UNLESS(a >= 0 && a < n && b >= 0 && b < n && a != b,
+                        "ContactSimulatorParams: self_collision_pairs: ("
+                            << a << ", " << b << ") is not a pair of two bodies in [0, " << n << ")");
+    for (const int i : {a, b}) {
+      BodyField& field = body_fields_[static_cast<std::size_t>(i)];
+      if (field.sdf != nullptr) continue;
+      const deform::DeformationCostModel* m = robot_->body_model(i);
+      Eigen::AlignedBox3d box;
+      if (m != nullptr)
+        for (int k = 0; k < m->body().size(); ++k)
+          if (m->body().material(k).is_material()) box.extend(m->body().point(k));
+      PLIANT_THROW_UNLESS(!box.isEmpty(),
+                          "ContactSimulatorParams: self_collision_pairs: body " << i << " has no material points");
+      // A margin of two cells keeps the zero level inside the field; the first point sits on a
+      // cell centre, so a body sampled at the environment's resolution fills whole cells.
+      constexpr int kMargin = 2;
+      const double r = resolution_;
+      const Eigen::Vector3d origin = box.min() - Eigen::Vector3d::Constant((kMargin + 0.5) * r);
+      const grid::GridIndex dims = ((box.max() - box.min()) / r).array().ceil().cast<int>() + (2 * kMargin + 1);
+      grid::VoxelGrid<std::uint8_t> occupancy(
+          grid::GridGeometry(Eigen::Isometry3d(Eigen::Translation3d(origin)), r, dims), 0);
+      for (int k = 0; k < m->body().size(); ++k)
+        if (m->body().material(k).is_material())
+          if (const auto cell = occupancy.geometry().WorldToIndex(m->body().point(k))) occupancy.mutable_at(*cell) = 1;
+      field.sdf = std::make_shared<const grid::SignedDistanceField>(
+          grid::BuildSignedDistanceField(occupancy, [](std::uint8_t v) { return v != 0; }));
+      field.centre_B = box.center();
+      for (int k = 0; k < m->body().size(); ++k)
+        if (m->body().material(k).is_material())
+          field.radius = std::max(field.radius, (m->body().point(k) - field.centre_B).norm());
+    }
+    for (const int moving : {a, b}) {  // the directions a in b, b in a
+      self_cluster_offset_.push_back(num_self_clusters_);
+      self_point_offset_.push_back(num_self_points_);
+      num_self_clusters_ += static_cast<int>(clusters_[static_cast<std::size_t>(moving)].size());
+      num_self_points_ += robot_->body_model(moving)->body().size();
+    }
+  }
+}
+
+bool ContactSimulator::FindSelfPenetrations(const std::vector<Eigen::Isometry3d>& poses, int a, int b, int direction,
+                                            std::vector<Penetration>* out, PointBounds* bounds) const {
+  const BodyField &fa = body_fields_[static_cast<std::size_t>(a)], &fb = body_fields_[static_cast<std::size_t>(b)];
+  const Eigen::Isometry3d &X_Wa = poses[static_cast<std::size_t>(a)], &X_Wb = poses[static_cast<std::size_t>(b)];
+  // The field of b is positive farther than its margin from b's points.
+  if ((X_Wa * fa.centre_B - X_Wb * fb.centre_B).norm() > fa.radius + fb.radius + 2.0 * resolution_) return true;
+  const grid::SignedDistanceField& sdf = *fb.sdf;
+  const Eigen::Isometry3d X_ba = X_Wb.inverse() * X_Wa;
+  const double tolerance = params_.collision_tolerance_cells * resolution_;
+  const deform::PointBody& body = robot_->body_model(a)->body();
+  const auto d = static_cast<std::size_t>(direction);
+  // The broad phase as for the environment (cached bounds, CannotPenetrate), in b's field.
+  // `lower`/`stamp` hold a value and the travel when it was read; relative motion is at most
+  // twice the travel since.
+  const auto skip = [&](double* lower, double* stamp, double radius, const Eigen::Vector3d& centre_a) {
+    if (lower != nullptr && CannotPenetrate(*lower, radius, 2.0 * (bounds->travel - *stamp))) return true;
+    const double value = sdf.Value(X_ba * centre_a);
+    if (lower != nullptr) {
+      *lower = value;
+      *stamp = bounds->travel;
+    }
+    return CannotPenetrate(value, radius, 0.0);
+  };
+  if (params_.broad_phase && skip(bounds ? &bounds->self_body_lower[d] : nullptr,
+                                  bounds ? &bounds->self_body_stamp[d] : nullptr, fa.radius, fa.centre_B))
+    return true;
+  bool resolvable = true;
+  const std::vector<PointCluster>& clusters = clusters_[static_cast<std::size_t>(a)];
+  for (const PointCluster& cluster : clusters) {
+    const auto kc = static_cast<std::size_t>(self_cluster_offset_[d] + cluster.index - clusters.front().index);
+    if (params_.broad_phase &&
+        skip(bounds ? &bounds->self_cluster_lower[kc] : nullptr, bounds ? &bounds->self_cluster_stamp[kc] : nullptr,
+             cluster.radius, cluster.centre_B))
+      continue;
+    for (int j = cluster.begin; j < cluster.end; ++j) {
+      const int i = cluster_points_[static_cast<std::size_t>(j)];
+      const auto k = static_cast<std::size_t>(self_point_offset_[d] + i);
+      if (bounds != nullptr && params_.broad_phase &&
+          CannotPenetrate(bounds->self_lower[k], 0.0, 2.0 * (bounds->travel - bounds->self_stamp[k])))
+        continue;
+      const Eigen::Vector3d p_b = X_ba * body.point(i);
+      double value = sdf.Value(p_b);
+      if (bounds != nullptr) {
+        bounds->self_lower[k] = value;
+        bounds->self_stamp[k] = bounds->travel;
+      }
+      if (!(value < -tolerance)) continue;
+      Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+      sdf.ValueAndGradient(p_b, &value, &gradient);
+      const double slope = gradient.norm();
+      if (slope == 0.0) {
+        resolvable = false;
+        continue;
+      }
+      // b's outward normal, in the world: a's point moves along it relative to b.
+      out->push_back(Penetration{a, X_Wb * p_b, X_Wb.linear() * gradient / slope * (-value / std::max(1.0, slope)), b});
+    }
+  }
+  return resolvable;
 }
 
 bool ContactSimulator::CannotPenetrate(double value, double radius, double travel) const {
@@ -229,19 +337,28 @@ bool ContactSimulator::FindPenetrations(const std::vector<Eigen::Isometry3d>& po
         Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
         sdf.ValueAndGradient(p_W, &value_again, &gradient);
         const double slope = gradient.norm();
-        const double depth = -value / std::max(1.0, slope);
+        double depth = -value / std::max(1.0, slope);
         const Eigen::Vector3d motion = previous.empty()
                                            ? Eigen::Vector3d::Zero()
                                            : Eigen::Vector3d(p_W - previous[static_cast<std::size_t>(b)] * p_B);
-        std::optional<Eigen::Vector3d> normal = normals_->Lookup(p_W, motion);
-        if (!normal && slope > 0.0) normal = Eigen::Vector3d(gradient / slope);
-        if (!normal) {
+        const std::optional<SurfaceNormal> surface = normals_->Lookup(p_W, motion);
+        if (!surface && !(slope > 0.0)) {
           resolvable = false;
           continue;
         }
-        out->push_back(Penetration{b, p_W, *normal * depth});
+        const Eigen::Vector3d normal = surface ? surface->normal : Eigen::Vector3d(gradient / slope);
+        // Behind a box or mesh face the face's own depth, exact where the SDF rounds edges.
+        if (surface && surface->depth && *surface->depth > tolerance) depth = *surface->depth;
+        out->push_back(Penetration{b, p_W, normal * depth});
       }
     }
+  }
+  // Self-collision, both ways (each body's points against the other's cells).
+  for (std::size_t pair = 0; pair < params_.self_collision_pairs.size(); ++pair) {
+    const auto [a, b] = params_.self_collision_pairs[pair];
+    const int d = 2 * static_cast<int>(pair);
+    resolvable = FindSelfPenetrations(poses, a, b, d, out, bounds) && resolvable;
+    resolvable = FindSelfPenetrations(poses, b, a, d + 1, out, bounds) && resolvable;
   }
   return resolvable;
 }
@@ -256,6 +373,8 @@ Eigen::VectorXd ContactSimulator::SolvePointMotions(const Eigen::VectorXd& q,
   for (std::size_t k = 0; k < points.size(); ++k) {
     const Eigen::Index r = 3 * static_cast<Eigen::Index>(k);
     ws->J.middleRows(r, 3) = robot_->PointJacobian(q, poses, points[k].body, points[k].p_W);
+    if (points[k].other >= 0)  // relative to the body it entered
+      ws->J.middleRows(r, 3) -= robot_->PointJacobian(q, poses, points[k].other, points[k].p_W);
     ws->c.segment<3>(r) = points[k].correction_W;
   }
   return Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(ws->J).solve(ws->c);
@@ -317,15 +436,17 @@ Eigen::VectorXd ContactSimulator::ContactControllerAdjustment(const Eigen::Vecto
 void ContactSimulator::CheckStart(const Eigen::VectorXd& start) const {
   std::vector<Penetration> penetrations;
   const bool resolvable = FindPenetrations(robot_->BodyPoses(start), {}, &penetrations);
-  PLIANT_THROW_UNLESS(penetrations.empty() && resolvable,
-                      "ContactSimulator::Simulate: the start configuration is in contact: "
-                          << (penetrations.empty() ? std::string("a point is in material without a surface normal")
-                                                   : "body " + std::to_string(penetrations[0].body) +
-                                                         " has a point at (" + std::to_string(penetrations[0].p_W.x()) +
-                                                         ", " + std::to_string(penetrations[0].p_W.y()) + ", " +
-                                                         std::to_string(penetrations[0].p_W.z()) + ") " +
-                                                         std::to_string(penetrations[0].correction_W.norm()) +
-                                                         " m deep in material or outside the grid"));
+  PLIANT_THROW_UNLESS(
+      penetrations.empty() && resolvable,
+      "ContactSimulator::Simulate: the start configuration is in contact: "
+          << (penetrations.empty()
+                  ? std::string("a point is in material without a surface normal")
+                  : "body " + std::to_string(penetrations[0].body) + " has a point at (" +
+                        std::to_string(penetrations[0].p_W.x()) + ", " + std::to_string(penetrations[0].p_W.y()) +
+                        ", " + std::to_string(penetrations[0].p_W.z()) + ") " +
+                        std::to_string(penetrations[0].correction_W.norm()) +
+                        (penetrations[0].other >= 0 ? " m deep in body " + std::to_string(penetrations[0].other)
+                                                    : std::string(" m deep in material or outside the grid"))));
 }
 
 bool ContactSimulator::IsFree(const model::ConfigurationRef& q) const {
@@ -371,6 +492,14 @@ SimulationResult ContactSimulator::Simulate(const model::ConfigurationRef& start
   ws.bounds.stamp.assign(static_cast<std::size_t>(num_points_), 0.0);
   ws.bounds.cluster_lower.assign(static_cast<std::size_t>(num_clusters_), -std::numeric_limits<double>::infinity());
   ws.bounds.cluster_stamp.assign(static_cast<std::size_t>(num_clusters_), 0.0);
+  const std::size_t directions = 2 * params_.self_collision_pairs.size();
+  ws.bounds.self_body_lower.assign(directions, -std::numeric_limits<double>::infinity());
+  ws.bounds.self_body_stamp.assign(directions, 0.0);
+  ws.bounds.self_cluster_lower.assign(static_cast<std::size_t>(num_self_clusters_),
+                                      -std::numeric_limits<double>::infinity());
+  ws.bounds.self_cluster_stamp.assign(static_cast<std::size_t>(num_self_clusters_), 0.0);
+  ws.bounds.self_lower.assign(static_cast<std::size_t>(num_self_points_), -std::numeric_limits<double>::infinity());
+  ws.bounds.self_stamp.assign(static_cast<std::size_t>(num_self_points_), 0.0);
   PidController pid(params_.controller);
   const double dt = 1.0 / params_.controller_frequency;
   const int steps =

@@ -104,6 +104,7 @@ void SurfaceNormalGrid::AddBox(const Eigen::Isometry3d& X_WB, const Eigen::Vecto
       if (!beyond || !(sdf_->distances().at(*beyond) > 0.0f)) continue;
       cell.normals[cell.count] = n_W.cast<float>();
       cell.entries[cell.count] = (-n_W).cast<float>();
+      cell.offsets[cell.count] = static_cast<float>(n_W.dot(X_WB * on_face_B));
       ++cell.count;
     }
     if (cell.count > 0) cells_[static_cast<std::size_t>(slot)] = cell;
@@ -144,6 +145,7 @@ void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
   struct Near {
     double distance;
     Eigen::Vector3d normal;
+    double offset;  // the nearest such triangle's plane
   };
   std::unordered_map<std::int32_t, std::vector<Near>> near;  // by slot; meshes touch few cells
   for (std::size_t t = 0; t < mesh_W.num_triangles(); ++t) {
@@ -164,10 +166,10 @@ void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
       if (distance > band) return;
       std::vector<Near>& list = near[slot];
       auto same = std::find_if(list.begin(), list.end(), [&](const Near& n) { return n.normal.dot(normal) > 0.999; });
-      if (same != list.end()) {
-        same->distance = std::min(same->distance, distance);
-      } else {
-        list.push_back(Near{distance, normal});
+      if (same == list.end()) {
+        list.push_back(Near{distance, normal, normal.dot(a)});
+      } else if (distance < same->distance) {
+        *same = Near{distance, same->normal, same->normal.dot(a)};
       }
     });
   }
@@ -179,6 +181,7 @@ void SurfaceNormalGrid::AddTriangles(const model::TriangleMesh& mesh_W) {
       if (cell.count == 3) break;
       cell.normals[cell.count] = n.normal.cast<float>();
       cell.entries[cell.count] = (-n.normal).cast<float>();
+      cell.offsets[cell.count] = static_cast<float>(n.offset);
       ++cell.count;
     }
     cells_[static_cast<std::size_t>(slot)] = cell;
@@ -192,8 +195,8 @@ const CellNormals* SurfaceNormalGrid::Cell(const grid::GridIndex& index) const {
   return slot < 0 ? nullptr : &cells_[static_cast<std::size_t>(slot)];
 }
 
-std::optional<Eigen::Vector3d> SurfaceNormalGrid::Lookup(const Eigen::Vector3d& p_W,
-                                                         const Eigen::Vector3d& motion_W) const {
+std::optional<SurfaceNormal> SurfaceNormalGrid::Lookup(const Eigen::Vector3d& p_W,
+                                                       const Eigen::Vector3d& motion_W) const {
   const std::optional<grid::GridIndex> index = geometry().WorldToIndex(p_W);
   if (!index) return std::nullopt;
   const CellNormals* cell = Cell(*index);
@@ -204,7 +207,10 @@ std::optional<Eigen::Vector3d> SurfaceNormalGrid::Lookup(const Eigen::Vector3d& 
     for (int i = 1; i < cell->count; ++i)
       if (cell->entries[i].dot(m) > cell->entries[best].dot(m)) best = i;
   }
-  return cell->normals[best].cast<double>();
+  SurfaceNormal out;
+  out.normal = cell->normals[best].cast<double>();
+  if (cell->from_box) out.depth = static_cast<double>(cell->offsets[best]) - out.normal.dot(p_W);
+  return out;
 }
 
 }  // namespace pliant::sim

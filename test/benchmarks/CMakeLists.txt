@@ -40,7 +40,8 @@ if(BULLET_FOUND AND PLIANT_WITH_OMPL)
   message(STATUS "bullet_comparison_benchmark: Bullet ${BULLET_VERSION}")
   # The contact simulator: speed, thread speed-up, and the peg against a Bullet rigid body.
   pliant_add_plain_benchmark(sim_benchmark sim_benchmark.cc
-                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                                     PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}")
   target_link_libraries(sim_benchmark PRIVATE PkgConfig::BULLET)
 else()
   message(STATUS "bullet_comparison_benchmark not built (needs pkg-config 'bullet', libbullet-dev, and PLIANT_WITH_OMPL)")

@@ -4,7 +4,8 @@
 /// measured side by side in one run (docs/benchmarks.md, "Contact simulator"):
 ///
 ///  1. single-particle simulations per second of one noise-free 10 s command through contact,
-///     for the L-robot in se2_maze and the peg in peg_in_hole;
+///     for the L-robot in se2_maze, the peg in peg_in_hole and the Panda with its peg in
+///     panda_peg_in_hole (self-collision on; skipped without the shared data);
 ///  2. the wall-clock speed-up of SimulateParticles on 2 threads over 1, with 24 and 100 noisy
 ///     particles (interleaved 1/2-thread pairs, median and quartiles of the pair ratios);
 ///  3. against Bullet 3.24 (libbullet-dev) stepping the same peg as a frictionless rigid box with
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -242,6 +244,30 @@ int main(int argc, char** argv) {
               maze_r.micro_steps, maze_r.resolver_iterations);
   std::printf("   %-28s %10.0f %8d %8d %10d %10d\n", "peg_in_hole peg (128 points)", peg_rate, peg_r.contact,
               peg_r.stuck, peg_r.micro_steps, peg_r.resolver_iterations);
+  const std::string panda_file = std::string(PLIANT_SOURCE_DATA_DIR) + "/scenarios/panda_peg_in_hole.cfg";
+  if (std::ifstream(std::string(PLIANT_SHARED_DATA_DIR) +
+                    "/example-robot-data/robots/panda_description/urdf/panda.urdf")) {
+    const app::SimulationProblem panda =
+        app::LoadSimulationProblem(panda_file, {"pliant.robot:data_dir=" + std::string(PLIANT_SHARED_DATA_DIR)});
+    sim::ContactSimulatorParams panda_full = panda.simulator->params();
+    panda_full.shortcut_distance = 0.0;
+    for (const bool self : {true, false}) {
+      sim::ContactSimulatorParams params = panda_full;
+      if (!self) params.self_collision_pairs.clear();
+      const sim::ContactSimulator panda_sim(panda.robot, panda.simulator->normals_ptr(), params);
+      const sim::SimulationResult r = panda_sim.Simulate(panda.start, panda.goal, {}, nullptr);
+      const double rate = Rate([&] { (void)panda_sim.Simulate(panda.start, panda.goal, {}, nullptr); }, 2.0);
+      int points = 0;
+      for (int b = 0; b < panda.robot->num_bodies(); ++b)
+        if (const deform::DeformationCostModel* m = panda.robot->body_model(b)) points += m->body().size();
+      char label[64];
+      std::snprintf(label, sizeof(label), "Panda + peg (%d points)%s", points, self ? "" : ", no self");
+      std::printf("   %-28s %10.1f %8d %8d %10d %10d\n", label, rate, r.contact, r.stuck, r.micro_steps,
+                  r.resolver_iterations);
+    }
+  } else {
+    std::printf("   Panda: skipped (no example-robot-data under %s)\n", PLIANT_SHARED_DATA_DIR);
+  }
 
   // 2. Thread speed-up of SimulateParticles (the scenario's noise, seeds fixed).
   std::printf("\n2. SimulateParticles wall-clock speed-up, 2 threads over 1 (%d interleaved pairs)\n", pairs);

@@ -91,6 +91,11 @@ TEST(PliantCli, PlanJsonFollowsTheDocumentedContractOnEveryBundledScenario) {
     if (entry.path().stem() == "panda_soft_reach") {
       if (!std::filesystem::exists(shared + "/example-robot-data")) continue;  // needs the shared Panda
       plans.push_back(file + " -D pliant.robot:data_dir=" + shared);
+    } else if (entry.path().stem() == "panda_peg_in_hole") {
+      if (!std::filesystem::exists(shared + "/example-robot-data")) continue;
+      // Into the hole (1 cm of clearance in joint space) is the simulator's task; above it:
+      plans.push_back(file + " -D pliant.robot:data_dir=" + shared +
+                      " -D 'problem:goal.q=0 -0.1703 0 -2.1615 0 1.9912 0.7854 0.02'");
     } else if (entry.path().stem() == "se3_path_metric_test") {
       plans.push_back(file + " -D problem:goal.z=3.0625");  // the shaft, like the hole, has no clearance
     } else if (entry.path().stem() == "peg_in_hole") {

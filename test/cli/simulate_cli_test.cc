@@ -74,7 +74,7 @@ TEST(PliantSimulate, BadInputsAreClearErrors) {
     std::string args, message;
   };
   for (const Case& c : {Case{kScenarios + "triple_wall.cfg", "has no [pliant.sim] section"},
-                        Case{kScenarios + "se2_maze.cfg --from 1,2", "a se2 configuration has 3 coordinates"},
+                        Case{kScenarios + "se2_maze.cfg --from 1,2", "a configuration of se2_maze has 3 coordinates"},
                         Case{kScenarios + "se2_maze.cfg --to 1,abc,0", "--to '1,abc,0'"},
                         Case{kScenarios + "se2_maze.cfg --noise gaussian", "noise = 'gaussian'"},
                         Case{kScenarios + "se2_maze.cfg --from 0.1,0.1,0", "the start configuration is in contact"},

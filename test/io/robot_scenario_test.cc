@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <pliant/deform/point_body.h>
+
 #include "pliant_test/test_data.h"
 #include "support/config_error_message.h"
 
@@ -27,7 +29,9 @@ std::string Write(const std::string& name, const std::string& robot, const std::
                          "start.q = 0 0 0 0\n"
                          "goal.q = 0 1 0 0\n"
                          "[pliant.robot]\n"
-                         "urdf = " << kUrdf << "\n"
+                         "urdf = "
+                      << kUrdf
+                      << "\n"
                          "resolution = 0.02\n"
                       << robot
                       << "[pliant.grid]\n"
@@ -76,7 +80,8 @@ TEST(RobotScenario, ExactRigidChecksAreTheDefault) {
   EXPECT_EQ(CountCells(*grid, true), 0);
   EXPECT_GT(CountCells(*grid, false), 0);
   // Under voxel mode the same foam cells, plus the wall's.
-  const auto all = BuildRobotEnvironment(LoadRobotScenario(Write("defaults", ""), {"pliant.robot:rigid_environment=voxel"}));
+  const auto all =
+      BuildRobotEnvironment(LoadRobotScenario(Write("defaults", ""), {"pliant.robot:rigid_environment=voxel"}));
   EXPECT_GT(CountCells(*all, true), 0);
   EXPECT_EQ(CountCells(*all, false), CountCells(*grid, false));
 }
@@ -109,8 +114,9 @@ TEST(RobotScenario, RejectsBadSelfCollisionKeys) {
             std::string::npos);
   const std::string one = Write("one_name", "self_collision.ignore = l1 l3, tool\n");
   EXPECT_EQ(ConfigErrorOf([&] { LoadRobotScenario(one); }),
-            one + ":7: [pliant.robot] self_collision.ignore = 'l1 l3, tool': pair 2 ' tool' must be two link names "
-                  "(pairs separated by commas)");
+            one +
+                ":7: [pliant.robot] self_collision.ignore = 'l1 l3, tool': pair 2 ' tool' must be two link names "
+                "(pairs separated by commas)");
   const std::string three = Write("three_names", "self_collision.ignore = l1 l2 l3\n");
   EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(three); }).find("pair 1 'l1 l2 l3' must be two link names"),
             std::string::npos);
@@ -118,40 +124,108 @@ TEST(RobotScenario, RejectsBadSelfCollisionKeys) {
   EXPECT_EQ(ConfigErrorOf([&] { LoadRobotScenario(twice); }),
             twice + ":7: [pliant.robot] self_collision.ignore = 'base tool, l2 l2': pair 2 names link 'l2' twice");
   const std::string trailing = Write("trailing", "self_collision.ignore = base tool,\n");
-  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(trailing); }).find("expected link pairs 'A B, C D'"), std::string::npos);
-  const std::string empty = Write("empty_item", "self_collision.ignore = base tool,, l1 l3\n");
-  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(empty); }).find("pair 2 '' must be two link names"), std::string::npos);
-  const std::string mode = Write("mode", "rigid_environment = fast\n");
-  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(mode); }).find(mode + ":7: [pliant.robot] rigid_environment = 'fast'"),
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(trailing); }).find("expected link pairs 'A B, C D'"),
             std::string::npos);
+  const std::string empty = Write("empty_item", "self_collision.ignore = base tool,, l1 l3\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(empty); }).find("pair 2 '' must be two link names"),
+            std::string::npos);
+  const std::string mode = Write("mode", "rigid_environment = fast\n");
+  EXPECT_NE(
+      ConfigErrorOf([&] { LoadRobotScenario(mode); }).find(mode + ":7: [pliant.robot] rigid_environment = 'fast'"),
+      std::string::npos);
 }
 
 TEST(RobotScenario, UnknownLinkInThePairListNamesFileLineKeyAndValue) {
   const std::string path = Write("unknown_link", "self_collision.ignore = l1 l3, base gripper\n");
   const RobotScenario s = LoadRobotScenario(path);  // names are checked against the URDF's links
   EXPECT_EQ(ConfigErrorOf([&] { LoadScenarioRobot(s); }),
-            path + ":7: [pliant.robot] self_collision.ignore = 'l1 l3, base gripper': robot 'folding_arm' has no "
-                   "link 'gripper' (links: base, l1, l2, wrist, l3, flange, tool)");
+            path +
+                ":7: [pliant.robot] self_collision.ignore = 'l1 l3, base gripper': robot 'folding_arm' has no "
+                "link 'gripper' (links: base, l1, l2, wrist, l3, flange, tool)");
 }
 
 TEST(RobotScenario, UnknownLinkOfAMaterialOverrideNamesFileLineKeyAndValue) {
   const std::string path = Write("unknown_material_link", "material.gripper = 0 2\n");
   const RobotScenario s = LoadRobotScenario(path);
   EXPECT_EQ(ConfigErrorOf([&] { LoadScenarioRobot(s); }),
-            path + ":7: [pliant.robot] material.gripper = '0 2': robot 'folding_arm' has no link 'gripper' "
-                   "(links: base, l1, l2, wrist, l3, flange, tool)");
+            path +
+                ":7: [pliant.robot] material.gripper = '0 2': robot 'folding_arm' has no link 'gripper' "
+                "(links: base, l1, l2, wrist, l3, flange, tool)");
 }
 
 TEST(RobotScenario, ExactModeRejectsCarvedRigidShapesAndDeformableLinks) {
-  const std::string carve = Write("carve", "", "[pliant.box.hole]\ncenter = 0 0.5 0.08\nsize = 0.02 0.02 0.2\nmaterial = empty\n");
+  const std::string carve =
+      Write("carve", "", "[pliant.box.hole]\ncenter = 0 0.5 0.08\nsize = 0.02 0.02 0.2\nmaterial = empty\n");
   EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(carve); })
                 .find(carve + ":25: [pliant.box.hole] carves rigid shape 'wall', which [pliant.robot] "
                               "rigid_environment = exact checks as a solid mesh"),
             std::string::npos);
   EXPECT_NO_THROW(LoadRobotScenario(carve, {"pliant.robot:rigid_environment=voxel"}));
   const std::string soft = Write("soft_exact", "material.l2 = 0.5 1\n");
-  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(soft); })
-                .find(soft + ":7: [pliant.robot] material.l2 = '0.5 1': a deformable link is judged by the voxel grid"),
+  EXPECT_NE(ConfigErrorOf([&] {
+              LoadRobotScenario(soft);
+            }).find(soft + ":7: [pliant.robot] material.l2 = '0.5 1': a deformable link is judged by the voxel grid"),
+            std::string::npos);
+}
+
+// A peg well clear of the tool link's own box.
+constexpr const char* kTool =
+    "[pliant.tool.box.peg]\nlink = tool\ncenter = 0 0 0.5\nsize = 0.04 0.04 0.1\nmaterial = wall\n";
+
+TEST(RobotScenario, ToolsJoinTheirLinksPointsAndCollisionMesh) {
+  const RobotScenario plain = LoadRobotScenario(Write("no_tool", ""));
+  const RobotScenario s = LoadRobotScenario(Write("tool", "", kTool));
+  ASSERT_EQ(s.tools.size(), 1u);
+  EXPECT_EQ(s.tools[0].link, "tool");
+  EXPECT_EQ(s.tools[0].shape.material.object_id, 0u) << "a tool is the robot's";
+  const model::KinematicTree tree = LoadScenarioRobot(s);
+  const int tool = tree.LinkIndex("tool");
+  const model::ArticulatedPointBody with = BuildRobotBodies(s, tree), without = BuildRobotBodies(plain, tree);
+  // The box's points on the link's 2 cm lattice, added to the link's.
+  const int added = with.link_body(tool)->size() - without.link_body(tool)->size();
+  EXPECT_EQ(added, deform::PointBody::FromShapes({s.tools[0].shape}, 0.02).size());
+  EXPECT_GT(added, 5);
+  EXPECT_EQ(with.link_body(tree.LinkIndex("l1"))->size(), without.link_body(tree.LinkIndex("l1"))->size());
+  EXPECT_EQ(LoadLinkCollisionMeshes(s, tree)[static_cast<std::size_t>(tool)].num_triangles(),
+            LoadLinkCollisionMeshes(plain, tree)[static_cast<std::size_t>(tool)].num_triangles() + 12);
+}
+
+TEST(RobotScenario, RejectsBadTools) {
+  const std::string unknown = Write("tool_link", "",
+                                    "[pliant.tool.box.peg]\nlink = gripper\nsize = 0.02 0.02 0.1\n"
+                                    "material = wall\n");
+  const RobotScenario s = LoadRobotScenario(unknown);
+  EXPECT_EQ(ConfigErrorOf([&] { LoadScenarioRobot(s); }),
+            unknown +
+                ":26: [pliant.tool.box.peg] link = 'gripper': robot 'folding_arm' has no link 'gripper' "
+                "(links: base, l1, l2, wrist, l3, flange, tool)");
+  const std::string no_link =
+      Write("tool_no_link", "", "[pliant.tool.box.peg]\nsize = 0.02 0.02 0.1\nmaterial = wall\n");
+  EXPECT_NE(
+      ConfigErrorOf([&] { LoadRobotScenario(no_link); }).find("[pliant.tool.box.peg] is missing required key 'link'"),
+      std::string::npos);
+  const std::string empty = Write("tool_empty", "",
+                                  "[pliant.tool.box.peg]\nlink = tool\nsize = 0.02 0.02 0.1\n"
+                                  "material = empty\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(empty); }).find("a tool must be material"), std::string::npos);
+  const std::string kind = Write("tool_kind", "", "[pliant.tool.sphere.ball]\nlink = tool\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(kind); }).find("is not a tool shape"), std::string::npos);
+  const std::string key = Write("tool_key", "",
+                                "[pliant.tool.box.peg]\nlink = tool\nsize = 0.02 0.02 0.1\n"
+                                "material = wall\ncolour = red\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(key); }).find("colour"), std::string::npos);
+}
+
+TEST(RobotScenario, ReadsTheSimulatorSectionPerJoint) {
+  const std::string path = Write("sim", "", "[pliant.sim]\nkp = 1\nvelocity_limit = 0.5 0.5 0.5 0.1\n");
+  const RobotScenario s = LoadRobotScenario(path);
+  ASSERT_TRUE(s.simulation.has_value());
+  EXPECT_EQ(s.simulation->params.controller.velocity_limit, Eigen::Vector4d(0.5, 0.5, 0.5, 0.1));
+  EXPECT_EQ(s.simulation->params.reached_distance, s.threshold) << "the joint-space goal threshold";
+  const std::string wrong = Write("sim_axes", "", "[pliant.sim]\nkp = 1\nvelocity_limit = 0.5 0.5\n");
+  EXPECT_NE(ConfigErrorOf([&] {
+              LoadRobotScenario(wrong);
+            }).find(wrong + ":27: [pliant.sim] velocity_limit = '0.5 0.5': needs 1 value or 4 (one per tangent axis)"),
             std::string::npos);
 }
 

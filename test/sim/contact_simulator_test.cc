@@ -4,8 +4,8 @@
 /// its target and ends out of material; a body pushed into a corner sticks; the resolver's fail
 /// rule returns the last valid configuration; zero noise is deterministic; noisy particles are
 /// identical for 1, 2 and 4 threads; the broad phase never changes a result; the §4.5 contact
-/// controller slides with fewer micro-steps; an arm's link slides through the same seam; bad
-/// inputs are rejected.
+/// controller slides with fewer micro-steps; an arm's link slides through the same seam; a
+/// self-collision pair stops one link at another; bad inputs are rejected.
 #include <pliant/sim/contact_simulator.h>
 
 #include <cmath>
@@ -309,6 +309,87 @@ TEST(ContactSimulator, AnArmsTipSlidesAlongAWallThroughTheSameSeam) {
   EXPECT_TRUE(r.contact);
   EXPECT_NEAR(tip.x(), 1.3, 0.125 * kRes + 1e-3) << "the tip rests on the wall";
   EXPECT_GE(Sdf(sim, tip), -0.001 * kRes);
+}
+
+// A fixed rod on the base (x = 1.3, y from 0.4 to 0.8) and a link rod swinging about z at
+// (1, 0.5, 1): turning the link by -pi/2 sweeps it through the base rod.
+struct SwingingRod {
+  std::shared_ptr<const model::ArticulatedCostModel> robot;
+  int link = 0;
+};
+SwingingRod MakeSwingingRod() {
+  model::KinematicTreeBuilder builder("swing");
+  for (const char* link : {"base", "rod"}) builder.AddLink(link);
+  builder.AddJoint(test::MakeJoint("j", model::JointType::kRevolute, "base", "rod",
+                                   Eigen::Isometry3d(Eigen::Translation3d(1.0, 0.5, 1.0)), Eigen::Vector3d::UnitZ(),
+                                   -3.0, 3.0));
+  const auto tree = std::make_shared<const model::KinematicTree>(builder.Build());
+  std::vector<Eigen::Vector3d> base, rod;
+  for (int k = 0; k <= 4; ++k) base.emplace_back(1.3, 0.4 + 0.1 * k, 1.0);
+  for (int k = 1; k <= 5; ++k) rod.emplace_back(0.0, 0.1 * k, 0.0);
+  const auto rigid = [](const std::vector<Eigen::Vector3d>& points) {
+    return std::make_shared<const deform::PointBody>(
+        points, std::vector<deform::DeformationVoxel>(points.size(), deform::DeformationVoxel::Rigid()));
+  };
+  SwingingRod out;
+  out.link = tree->LinkIndex("rod");
+  std::vector<std::shared_ptr<const deform::PointBody>> bodies(2);
+  bodies[static_cast<std::size_t>(tree->LinkIndex("base"))] = rigid(base);
+  bodies[static_cast<std::size_t>(out.link)] = rigid(rod);
+  out.robot = std::make_shared<const model::ArticulatedCostModel>(tree, model::ArticulatedPointBody(*tree, bodies),
+                                                                  World([](const Eigen::Vector3d&) { return false; }));
+  return out;
+}
+
+// The smallest distance between a point of the rod and a point of the base at q.
+double RodGap(const SwingingRod& arm, const Eigen::VectorXd& q) {
+  const std::vector<Eigen::Isometry3d> poses = arm.robot->BodyPoses(q);
+  const deform::PointBody &rod = arm.robot->body_model(arm.link)->body(), &base = arm.robot->body_model(0)->body();
+  double gap = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < rod.size(); ++i)
+    for (int j = 0; j < base.size(); ++j)
+      gap = std::min(gap, (poses[static_cast<std::size_t>(arm.link)] * rod.point(i) - poses[0] * base.point(j)).norm());
+  return gap;
+}
+
+TEST(ContactSimulator, SelfCollisionPairsStopALinkAtAnother) {
+  const SwingingRod arm = MakeSwingingRod();
+  const Eigen::VectorXd start = Eigen::VectorXd::Zero(1), target = Eigen::VectorXd::Constant(1, -1.5);
+  // Without the pair the rod swings through the base's rod.
+  const SimulationResult through = ContactSimulator(arm.robot, nullptr, Params(1)).Simulate(start, target, {}, nullptr);
+  EXPECT_TRUE(through.reached);
+  EXPECT_FALSE(through.contact);
+
+  ContactSimulatorParams params = Params(1);
+  params.self_collision_pairs = {{0, arm.link}};
+  params.record_trajectory = true;
+  const ContactSimulator sim(arm.robot, nullptr, params);
+  const SimulationResult r = sim.Simulate(start, target, {}, nullptr);
+  EXPECT_TRUE(r.contact);
+  EXPECT_FALSE(r.reached);
+  EXPECT_TRUE(r.stuck) << "a rod pushed into a rod has nowhere to slide";
+  // Points stay about half a cell (the field's zero level) from the other body's points.
+  for (const Eigen::VectorXd& q : r.trajectory) EXPECT_GT(RodGap(arm, q), 0.4 * kRes) << q.transpose();
+  EXPECT_LT(RodGap(arm, r.q), 0.8 * kRes) << "it ends against the base's rod";
+  EXPECT_FALSE(sim.IsFree(target));
+  EXPECT_TRUE(sim.IsFree(start));
+  // The self-collision broad phase (cached bounds in the other body's field) changes nothing.
+  params.broad_phase = false;
+  const SimulationResult exhaustive = ContactSimulator(arm.robot, nullptr, params).Simulate(start, target, {}, nullptr);
+  EXPECT_EQ(exhaustive.q, r.q);
+  EXPECT_EQ(exhaustive.resolver_iterations, r.resolver_iterations);
+  PLIANT_EXPECT_THROWS_MESSAGE(sim.Simulate(target, start, {}, nullptr), std::invalid_argument, "m deep in body");
+}
+
+TEST(ContactSimulator, RejectsBadSelfCollisionPairs) {
+  const SwingingRod arm = MakeSwingingRod();
+  for (const std::pair<int, int>& pair :
+       {std::pair<int, int>{0, 0}, std::pair<int, int>{0, 2}, std::pair<int, int>{-1, 1}}) {
+    ContactSimulatorParams params = Params(1);
+    params.self_collision_pairs = {pair};
+    PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(arm.robot, nullptr, params), std::invalid_argument,
+                                 "is not a pair of two bodies");
+  }
 }
 
 TEST(ContactSimulator, RejectsBadInputs) {

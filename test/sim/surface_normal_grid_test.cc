@@ -55,9 +55,9 @@ TEST(SurfaceNormalGrid, BoxFaceEdgeAndCornerCellsCarryTheExactNormals) {
   ASSERT_NE(corner, nullptr);
   EXPECT_EQ(corner->count, 3);
   // The lookup picks the normal of the face the motion enters through.
-  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(-1, 0, 0))->isApprox(Eigen::Vector3d::UnitX()));
-  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0, 1, 0))->isApprox(-Eigen::Vector3d::UnitY()));
-  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0.1, 0.2, -3))->isApprox(Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(-1, 0, 0))->normal.isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0, 1, 0))->normal.isApprox(-Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(normals.Lookup(corner_p, Eigen::Vector3d(0.1, 0.2, -3))->normal.isApprox(Eigen::Vector3d::UnitZ()));
   // Deep inside (more than 1.5 cells from every face) only the SDF pass's normal remains.
   const CellNormals* deep = cell_at(kCentre + Eigen::Vector3d(0.05, 0.05, 0.05));
   ASSERT_NE(deep, nullptr);
@@ -69,8 +69,7 @@ TEST(SurfaceNormalGrid, BoxFaceEdgeAndCornerCellsCarryTheExactNormals) {
 }
 
 TEST(SurfaceNormalGrid, RotatedBoxesRotateTheirNormals) {
-  const Eigen::Isometry3d X_WB =
-      Eigen::Translation3d(kCentre) * Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d X_WB = Eigen::Translation3d(kCentre) * Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ());
   SurfaceNormalGrid normals(Field([&](const Eigen::Vector3d& p) { return InBox(X_WB.inverse(), p); }));
   normals.AddBox(X_WB, kHalf);
   const grid::GridGeometry& g = normals.geometry();
@@ -83,9 +82,16 @@ TEST(SurfaceNormalGrid, RotatedBoxesRotateTheirNormals) {
     double best = 0.0;
     for (int axis = 0; axis < 3; ++axis) best = std::max(best, std::abs(n.dot(X_WB.linear().col(axis))));
     EXPECT_NEAR(best, 1.0, 1e-6);
-    const std::optional<Eigen::Vector3d> looked_up = normals.Lookup(g.CellCenter(g.IndexOf(i)), -n);
+    const Eigen::Vector3d p = g.CellCenter(g.IndexOf(i));
+    const std::optional<SurfaceNormal> looked_up = normals.Lookup(p, -n);
     ASSERT_TRUE(looked_up);
-    EXPECT_TRUE(looked_up->isApprox(n, 1e-6));
+    EXPECT_TRUE(looked_up->normal.isApprox(n, 1e-6));
+    // The depth behind that face, exactly: the box-frame distance of p to the face's plane.
+    const Eigen::Vector3d p_B = X_WB.inverse() * p, n_B = X_WB.linear().transpose() * n;
+    int axis = 0;
+    n_B.cwiseAbs().maxCoeff(&axis);
+    ASSERT_TRUE(looked_up->depth);
+    EXPECT_NEAR(*looked_up->depth, kHalf[axis] - std::abs(p_B[axis]), 1e-6);
     ++faces;
   }
   EXPECT_GT(faces, 50);
@@ -100,10 +106,11 @@ TEST(SurfaceNormalGrid, SdfNormalsPointOutwardOnASphere) {
     const Eigen::Vector3d p = g.CellCenter(c);
     const double r = (p - kCentre).norm();
     if (r > 0.6 || r < 0.45) continue;  // the outer shell of filled cells
-    const std::optional<Eigen::Vector3d> n = normals.Lookup(p, Eigen::Vector3d::Zero());
+    const std::optional<SurfaceNormal> n = normals.Lookup(p, Eigen::Vector3d::Zero());
     ASSERT_TRUE(n) << c.transpose();
-    EXPECT_NEAR(n->norm(), 1.0, 1e-6);
-    EXPECT_GT(n->dot((p - kCentre) / r), 0.8) << c.transpose();
+    EXPECT_FALSE(n->depth) << "an SDF normal has no face plane";
+    EXPECT_NEAR(n->normal.norm(), 1.0, 1e-6);
+    EXPECT_GT(n->normal.dot((p - kCentre) / r), 0.8) << c.transpose();
     ++checked;
   }
   EXPECT_GT(checked, 100);
@@ -129,7 +136,7 @@ TEST(SurfaceNormalGrid, FacesOnTheGridBoundaryOrAgainstMaterialAreNotSurfaces) {
   EXPECT_FALSE(bottom->from_box);
   // The wall's side just above the floor: its −x face, not the floor's or its own bottom face.
   EXPECT_TRUE(normals.Lookup(Eigen::Vector3d(0.85, 1.0, 0.55), Eigen::Vector3d(1, 0, -1))
-                  ->isApprox(-Eigen::Vector3d::UnitX()));
+                  ->normal.isApprox(-Eigen::Vector3d::UnitX()));
 }
 
 // A mesh of a box's top face and one side: cells near each get that triangle's normal, a cell
@@ -139,10 +146,12 @@ TEST(SurfaceNormalGrid, MeshTrianglesGiveTheirNormals) {
   SurfaceNormalGrid normals(Field([&](const Eigen::Vector3d& p) { return InBox(X_WB.inverse(), p); }));
   const Eigen::Vector3d lo = kCentre - kHalf, hi = kCentre + kHalf;
   model::TriangleMesh mesh;
-  mesh.vertices = {{lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()}, {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()},
-                   {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()}};
-  mesh.triangles = {{0, 1, 2}, {0, 2, 3},   // top, +z
-                    {1, 4, 5}, {1, 5, 2}};  // +x side
+  mesh.vertices = {{lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()}, {hi.x(), hi.y(), hi.z()},
+                   {lo.x(), hi.y(), hi.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()}};
+  mesh.triangles = {{0, 1, 2},
+                    {0, 2, 3},  // top, +z
+                    {1, 4, 5},
+                    {1, 5, 2}};  // +x side
   normals.AddTriangles(mesh);
   const grid::GridGeometry& g = normals.geometry();
   const CellNormals* top = normals.Cell(*g.WorldToIndex(kCentre + Eigen::Vector3d(0.0, 0.0, 0.25)));
@@ -151,8 +160,13 @@ TEST(SurfaceNormalGrid, MeshTrianglesGiveTheirNormals) {
   EXPECT_TRUE(top->normals[0].isApprox(Eigen::Vector3f::UnitZ()));
   const Eigen::Vector3d edge_p = kCentre + Eigen::Vector3d(0.45, 0.0, 0.25);
   ASSERT_EQ(normals.Cell(*g.WorldToIndex(edge_p))->count, 2);
-  EXPECT_TRUE(normals.Lookup(edge_p, Eigen::Vector3d(-1, 0, 0))->isApprox(Eigen::Vector3d::UnitX()));
-  EXPECT_TRUE(normals.Lookup(edge_p, Eigen::Vector3d(0, 0, -1))->isApprox(Eigen::Vector3d::UnitZ()));
+  const std::optional<SurfaceNormal> side = normals.Lookup(edge_p, Eigen::Vector3d(-1, 0, 0));
+  const std::optional<SurfaceNormal> up = normals.Lookup(edge_p, Eigen::Vector3d(0, 0, -1));
+  EXPECT_TRUE(side->normal.isApprox(Eigen::Vector3d::UnitX()));
+  EXPECT_TRUE(up->normal.isApprox(Eigen::Vector3d::UnitZ()));
+  // Each with the depth behind its own triangle's plane.
+  EXPECT_NEAR(*side->depth, hi.x() - edge_p.x(), 1e-6);
+  EXPECT_NEAR(*up->depth, hi.z() - edge_p.z(), 1e-6);
   EXPECT_FALSE(normals.Cell(*g.WorldToIndex(kCentre + Eigen::Vector3d(-0.45, 0.0, -0.25)))->from_box);
   model::TriangleMesh bad;
   bad.vertices = {{0, 0, 0}};

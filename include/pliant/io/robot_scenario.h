@@ -17,6 +17,7 @@
 #include <pliant/deform/material_shape.h>
 #include <pliant/grid/voxel_grid.h>
 #include <pliant/io/scenario.h>
+#include <pliant/io/scenario_simulation.h>
 #include <pliant/model/articulated_point_body.h>
 #include <pliant/model/kinematic_tree.h>
 
@@ -57,14 +58,27 @@ struct RobotSection {
   RigidEnvironment rigid_environment = RigidEnvironment::kExact;
 };
 
+/// A shape rigidly attached to a link (`[pliant.tool.box.NAME]`, `[pliant.tool.cylinder.NAME]`):
+/// a held peg, a probe, a tool. Its points join the link's point body and, when rigid, its
+/// triangles join the link's collision mesh.
+struct RobotTool {
+  std::string link;               ///< `link`: the link it is attached to.
+  deform::MaterialShape shape;    ///< Posed in the link frame; its material's object id is the robot's (0).
+  std::optional<IniEntry> entry;  ///< The `link` entry, kept for errors that name its file:line.
+};
+
 /// A whole robot scenario.
 struct RobotScenario {
-  std::string source;       ///< File it was read from.
-  std::string name;         ///< `[problem] name`, default the file stem.
-  Eigen::VectorXd start_q;  ///< `[problem] start.q`.
-  Eigen::VectorXd goal_q;   ///< `[problem] goal.q`.
-  double threshold = 1e-6;  ///< `[problem] threshold`: joint-space goal tolerance.
-  RobotSection robot;       ///< `[pliant.robot]`.
+  std::string source;            ///< File it was read from.
+  std::string name;              ///< `[problem] name`, default the file stem.
+  Eigen::VectorXd start_q;       ///< `[problem] start.q`.
+  Eigen::VectorXd goal_q;        ///< `[problem] goal.q`.
+  double threshold = 1e-6;       ///< `[problem] threshold`: joint-space goal tolerance.
+  RobotSection robot;            ///< `[pliant.robot]`.
+  std::vector<RobotTool> tools;  ///< `[pliant.tool.*]`, in file order.
+  /// `[pliant.sim]`, if present (one value per coordinate of start.q; the reached distance
+  /// defaults to `threshold`).
+  std::optional<ScenarioSimulation> simulation;
   /// The environment: `grid`, `materials` and `environment_shapes` as in io::Scenario (other
   /// members unused), so io::BuildEnvironment rasterizes it.
   Scenario environment;
@@ -81,20 +95,21 @@ bool IsRobotScenario(const std::string& path);
 RobotScenario LoadRobotScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// The robot's tree (io::LoadRobot with the scenario's package paths). Checks that start.q and
-/// goal.q have the tree's number of coordinates and that every `self_collision.ignore` link
-/// exists. @throws ConfigError (file:line, key and value) / FileError.
+/// goal.q have the tree's number of coordinates and that every `self_collision.ignore`,
+/// `material.LINK` and tool link exists. @throws ConfigError (file:line, key and value) / FileError.
 model::KinematicTree LoadScenarioRobot(const RobotScenario& scenario);
 
 /// Per-link point bodies: every mesh collision geometry of a link sampled with
 /// model::SampleMeshBody at robot.resolution (scaled and posed by X_LG), box/cylinder/sphere
-/// geometry with deform::PointBody::FromShapes, merged per link, in the link's material.
+/// geometry with deform::PointBody::FromShapes, merged per link, in the link's material; the
+/// link's tools on the same lattice, in their own materials.
 /// @throws std::invalid_argument / FileError for unreadable meshes or an unknown link name.
 model::ArticulatedPointBody BuildRobotBodies(const RobotScenario& scenario, const model::KinematicTree& tree);
 
 /// Rigid collision meshes of the links, one per link in its frame: every mesh collision file
-/// (io::LoadTriangleMesh, scaled and posed by X_LG) and every box/cylinder/sphere
-/// (model::MakeGeometryMesh), merged per link. Links whose material (`material`,
-/// `material.LINK`) is deformable (D > 0) get an empty mesh: the grid judges them.
+/// (io::LoadTriangleMesh, scaled and posed by X_LG), every box/cylinder/sphere
+/// (model::MakeGeometryMesh) and every rigid tool (model::MakeShapeMesh), merged per link. Links whose material
+/// (`material`, `material.LINK`) is deformable (D > 0) get an empty mesh: the grid judges them.
 /// @throws FileError for unreadable meshes, std::invalid_argument for an unknown link name.
 std::vector<model::TriangleMesh> LoadLinkCollisionMeshes(const RobotScenario& scenario,
                                                          const model::KinematicTree& tree);

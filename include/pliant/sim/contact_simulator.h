@@ -23,10 +23,13 @@
 /// normal component of a commanded push is removed, so sliding along a surface emerges from the
 /// resolver; a push into a corner has nothing left and the robot stalls (is stuck).
 ///
-/// Two choices differ from the original code, for reasons of accuracy:
+/// Three choices differ from the original code, for reasons of accuracy:
 ///  - the depth is the SDF value divided by its gradient's norm where that exceeds 1 (a Newton
 ///    step to the zero level): our SDF is sampled at cell centres, so across a surface its
 ///    slope is 2 and the raw value would overstate the depth twice;
+///  - behind a box or mesh face (a normal with a face plane, SurfaceNormalGrid::Lookup) the
+///    depth is the point's distance behind that plane, exact where the trilinear SDF rounds
+///    the box's edges;
 ///  - points outside the environment grid are in contact with the grid's boundary (depth: how
 ///    far outside, normal: inward), rather than reading whatever the field holds at its border.
 ///
@@ -37,13 +40,15 @@
 /// Every robot speaks through the one cost-model seam (model::CostModel: SE(2), SE(3) rigid
 /// bodies and arms alike); all of a body's material points take part (empty body points do
 /// not). Environment material of any kind is an obstacle: the simulator is rigid, compliance is
-/// the controller's. Self-collision of arms is not simulated (yet). Immutable; Simulate is safe
-/// from many threads, each with its own random generator.
+/// the controller's. Self-collision of arms is simulated for the pairs the caller names
+/// (ContactSimulatorParams::self_collision_pairs). Immutable; Simulate is safe from many
+/// threads, each with its own random generator.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -84,6 +89,14 @@ struct ContactSimulatorParams {
   /// within 1.5 cells of a surface is reduced so that at most one cell of penetration remains,
   /// through the same stacked Jacobians. Off in the thesis' final configurations.
   bool contact_controller = false;
+  /// Body pairs (indices into the robot's bodies, a != b, both with material points) whose
+  /// points must not enter each other: an arm's self-collision (app::MakeSimulationProblem
+  /// passes the exact checker's pair list, collision::ComputeSelfCollisionPairs). A body's
+  /// volume here is the cells, at the environment's resolution in its own frame, that hold its
+  /// material points; a point of one body deeper than the tolerance in the other's field is
+  /// resolved like an environment contact, through the difference of the two bodies' point
+  /// Jacobians. Empty: no self-collision.
+  std::vector<std::pair<int, int>> self_collision_pairs;
   bool record_trajectory = false;  ///< Keep the configuration after every control step.
   /// Skip points that cannot touch material (clusters and cached bounds, decisions.md). It never
   /// changes a result; false tests every point at every step (for checking it, slower).
@@ -164,6 +177,7 @@ class ContactSimulator final {
   struct Penetration {
     int body = 0;
     Eigen::Vector3d p_W, correction_W;
+    int other = -1;  // the body it penetrates (self-collision), -1 for the environment
   };
 
   // Each point's (and cluster centre's) SDF value when last read, and the robot's travel then:
@@ -172,7 +186,13 @@ class ContactSimulator final {
   struct PointBounds {
     std::vector<double> lower, stamp;                  // per point
     std::vector<double> cluster_lower, cluster_stamp;  // per PointCluster
-    double travel = 0.0;                               // Σ DisplacementBound over every change of q so far
+    // The same for self-collision, per direction d (2·pair + 0: a in b, 1: b in a): the body,
+    // its clusters and its points in the other body's field. Two bodies move relative to each
+    // other by at most twice the travel.
+    std::vector<double> self_body_lower, self_body_stamp;        // per direction
+    std::vector<double> self_cluster_lower, self_cluster_stamp;  // self_cluster_offset_[d] + local cluster
+    std::vector<double> self_lower, self_stamp;                  // self_point_offset_[d] + point
+    double travel = 0.0;                                         // Σ DisplacementBound over every change of q so far
   };
 
   // Points of every body at `poses` that penetrate deeper than the tolerance; `previous` (may be
@@ -180,6 +200,11 @@ class ContactSimulator final {
   // skips points that cannot penetrate. Returns false if a penetrating point has no normal.
   bool FindPenetrations(const std::vector<Eigen::Isometry3d>& poses, const std::vector<Eigen::Isometry3d>& previous,
                         std::vector<Penetration>* out, PointBounds* bounds = nullptr) const;
+  // Appends the points of body a deeper than the tolerance in body b's field; false if one has
+  // no normal.
+  bool FindSelfPenetrations(const std::vector<Eigen::Isometry3d>& poses, int a, int b, int direction,
+                            std::vector<Penetration>* out, PointBounds* bounds) const;
+  void BuildBodyFields();
   // Pushes q out of material (see the file comment); returns false if the resolve failed.
   // ws->poses and ws->penetrations (and `resolvable`) are the caller's test of q.
   bool Resolve(const std::vector<Eigen::Isometry3d>& previous, bool resolvable, Eigen::VectorXd* q, Workspace* ws,
@@ -208,6 +233,17 @@ class ContactSimulator final {
   // True if points within `radius` of a centre whose SDF was `value` when the robot had
   // travelled `travel` metres less cannot penetrate now.
   bool CannotPenetrate(double value, double radius, double travel) const;
+
+  // Self-collision: the signed distance field of each paired body's points, in its frame (null
+  // for bodies in no pair), and the bounding sphere of its points.
+  struct BodyField {
+    std::shared_ptr<const grid::SignedDistanceField> sdf;
+    Eigen::Vector3d centre_B = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  std::vector<BodyField> body_fields_;
+  std::vector<int> self_cluster_offset_, self_point_offset_;  // per direction, into PointBounds::self_*
+  int num_self_clusters_ = 0, num_self_points_ = 0;
 
   std::vector<int> point_offset_;                    // index of each body's first point in PointBounds
   std::vector<std::vector<PointCluster>> clusters_;  // per body

@@ -18,7 +18,10 @@
 /// Mesh obstacles get their triangles' normals (AddTriangles).
 /// Lookup(p, motion) returns, for the cell of p, the stored normal whose entry direction has the
 /// largest dot product with the motion (a point entering an edge region from the side gets the
-/// side's normal); a cell with only the SDF normal returns it whatever the motion.
+/// side's normal); a cell with only the SDF normal returns it whatever the motion. Box and mesh
+/// normals keep their face planes, so a lookup also says how deep behind that face p lies: the
+/// trilinear SDF rounds a box's edges, and the depth along a face normal it implies is not the
+/// face's (decisions.md).
 ///
 /// Storage is one int32 per cell (index into the filled cells' normals, −1 for free cells), so a
 /// large mostly-free grid stays small. Immutable once built; safe to query from many threads.
@@ -37,12 +40,23 @@
 
 namespace pliant::sim {
 
+/// A looked-up surface normal.
+struct SurfaceNormal {
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< Outward unit normal, world frame.
+  /// How far the point lies behind the normal's face plane (box and mesh normals; negative in
+  /// front of it); nullopt for an SDF-gradient normal.
+  std::optional<double> depth;
+};
+
 /// The normals of one filled cell.
 struct CellNormals {
   /// Outward unit normals, world frame (the first `count`; the rest are zero).
   std::array<Eigen::Vector3f, 3> normals{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
   /// Entry directions (−normal) of box normals.
   std::array<Eigen::Vector3f, 3> entries{Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero()};
+  /// Face planes of box and mesh normals: face i is {x : normals[i]·x = offsets[i]}, material
+  /// behind it (normals[i]·x < offsets[i]).
+  std::array<float, 3> offsets{0.0f, 0.0f, 0.0f};
   std::uint8_t count = 0;  ///< Normals stored (0–3).
   bool from_box = false;   ///< Set by AddBox or AddTriangles (entries are meaningful).
 };
@@ -67,9 +81,10 @@ class SurfaceNormalGrid final {
   void AddTriangles(const model::TriangleMesh& mesh_W);
 
   /// The normal to push a point at p_W out along when it moves along `motion_W` (any length;
-  /// zero: the first stored normal). nullopt for a free cell, a point outside the grid, or a
-  /// filled cell without a normal.
-  std::optional<Eigen::Vector3d> Lookup(const Eigen::Vector3d& p_W, const Eigen::Vector3d& motion_W) const;
+  /// zero: the first stored normal), with the point's depth behind that face when the normal
+  /// comes from a box or a mesh (the contact simulator's exact depth). nullopt for a free cell,
+  /// a point outside the grid, or a filled cell without a normal.
+  std::optional<SurfaceNormal> Lookup(const Eigen::Vector3d& p_W, const Eigen::Vector3d& motion_W) const;
 
   /// The stored normals of a cell; nullptr for a free cell. @throws std::out_of_range outside.
   const CellNormals* Cell(const grid::GridIndex& index) const;
