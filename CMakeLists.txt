@@ -82,6 +82,7 @@ add_library(pliant_core
   src/model/voxelize.cc
   src/planning/deformation_astar.cc
   src/sim/contact_simulator.cc
+  src/sim/convex_region_grid.cc
   src/sim/surface_normal_grid.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
