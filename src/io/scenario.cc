@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include <pliant/model/rigid_body_pose_map.h>
+#include <pliant/sim/convex_region_grid.h>
 
 #include "scenario_internal.h"
 
@@ -25,6 +26,7 @@ constexpr const char* kBoxPrefix = "pliant.box.";
 constexpr const char* kCylinderPrefix = "pliant.cylinder.";
 constexpr const char* kBodyBoxPrefix = "pliant.body.box.";
 constexpr const char* kBodyCylinderPrefix = "pliant.body.cylinder.";
+constexpr const char* kRegionPrefix = "pliant.region.";
 
 bool StartsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -151,6 +153,44 @@ deform::MaterialShape ReadShape(const IniSection& s, const std::string& prefix, 
   shape.material = it->second;
   s.CheckAllConsumed();
   return shape;
+}
+
+// --------------------------------------------------------------------------------- regions
+
+// World-frame bounds of a grid.
+Eigen::AlignedBox3d GridBounds(const grid::GridGeometry& g) {
+  Eigen::AlignedBox3d box;
+  const Eigen::Vector3d extent = g.extent();
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1) ? extent.x() : 0.0, (c & 2) ? extent.y() : 0.0, (c & 4) ? extent.z() : 0.0);
+    box.extend(g.X_WG() * corner);
+  }
+  return box;
+}
+
+// A region box; it must lie inside the grid's bounds when the scenario has a grid (a mesh world
+// without [pliant.grid] gets its grid later; ConvexRegionGrid::FromBoxes then rejects a region
+// without free cells).
+ScenarioRegion ReadRegion(const IniSection& s, const std::optional<ScenarioGrid>& grid) {
+  s.MarkConsumed();
+  ScenarioRegion r;
+  r.name = NameAfter(s, kRegionPrefix);
+  r.line = s.line();
+  const IniEntry& min = s.Get("min");
+  const IniEntry& max = s.Get("max");
+  r.min = internal::AsVector3d(min);
+  r.max = internal::AsVector3d(max);
+  if (!(r.max.array() > r.min.array()).all()) max.Fail("max must exceed min " + Vec(r.min) + " on every axis");
+  if (grid) {
+    const Eigen::AlignedBox3d bounds = GridBounds(grid->geometry());
+    const double slack = 1e-9;
+    if ((r.min.array() < bounds.min().array() - slack).any())
+      min.Fail("lies outside the grid bounds " + Vec(bounds.min()) + " .. " + Vec(bounds.max()));
+    if ((r.max.array() > bounds.max().array() + slack).any())
+      max.Fail("lies outside the grid bounds " + Vec(bounds.min()) + " .. " + Vec(bounds.max()));
+  }
+  s.CheckAllConsumed();
+  return r;
 }
 
 // ------------------------------------------------------------------------------------ grid
@@ -291,7 +331,8 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
     if (robot) sim_section->Fail("is not supported in robot scenarios yet");
     scenario->simulation = ReadScenarioSimulation(
         *sim_section, model::RigidBodyPoseMap(scenario->problem.state_space).num_velocities(),
-        scenario->problem.threshold, std::filesystem::path(ini.name()).parent_path().string());
+        scenario->problem.threshold, std::filesystem::path(ini.name()).parent_path().string(),
+        ini.SectionsWithPrefix(kRegionPrefix).size());
   }
 
   // Every other [pliant.*] section, in file order: shapes, or an error naming what is known.
@@ -310,6 +351,12 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
       scenario->body->shapes.push_back(ReadShape(*s, box ? kBodyBoxPrefix : kBodyCylinderPrefix,
                                                  box ? deform::ShapeKind::kBox : deform::ShapeKind::kCylinder,
                                                  materials));
+    } else if (StartsWith(name, kRegionPrefix)) {
+      if (robot) s->Fail("is not supported in robot scenarios yet (nor is [pliant.sim])");
+      if (scenario->regions.size() == static_cast<std::size_t>(sim::kMaxConvexRegions))
+        s->Fail("is region " + std::to_string(sim::kMaxConvexRegions + 1) + "; at most " +
+                std::to_string(sim::kMaxConvexRegions) + " fit in the 64-bit cell masks");
+      scenario->regions.push_back(ReadRegion(*s, scenario->grid));
     } else if (StartsWith(name, kBoxPrefix) || StartsWith(name, kCylinderPrefix)) {
       const bool box = StartsWith(name, kBoxPrefix);
       scenario->environment_shapes.push_back(ReadShape(*s, box ? kBoxPrefix : kCylinderPrefix,
@@ -322,7 +369,7 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
                                      "pliant.cylinder.NAME)"
                                    : "pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
                                      "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
-                                     "pliant.mesh.NODE, pliant.sim)"),
+                                     "pliant.mesh.NODE, pliant.sim, pliant.region.NAME)"),
                         ini.name(), s->line());
     }
   }
@@ -409,14 +456,7 @@ Eigen::AlignedBox3d PlanningVolume(const Scenario& scenario) {
   if (!scenario.grid)
     throw ConfigError(scenario.source + ": no [problem] volume and no [pliant.grid] to bound the body position",
                       scenario.source, 0);
-  const grid::GridGeometry g = scenario.grid->geometry();
-  Eigen::AlignedBox3d box;
-  const Eigen::Vector3d extent = g.extent();
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner((c & 1) ? extent.x() : 0.0, (c & 2) ? extent.y() : 0.0, (c & 4) ? extent.z() : 0.0);
-    box.extend(g.X_WG() * corner);
-  }
-  return box;
+  return GridBounds(scenario.grid->geometry());
 }
 
 }  // namespace pliant::io

@@ -54,7 +54,7 @@ double Positive(const IniSection& s, const char* key, double fallback) {
 }  // namespace
 
 ScenarioSimulation ReadScenarioSimulation(const IniSection& s, int num_velocities, double threshold,
-                                          const std::string& base_dir) {
+                                          const std::string& base_dir, std::size_t num_regions) {
   s.MarkConsumed();
   ScenarioSimulation out;
   out.line = s.line();
@@ -93,6 +93,19 @@ ScenarioSimulation ReadScenarioSimulation(const IniSection& s, int num_velocitie
   if (const IniEntry* e = s.Find("particles")) {
     out.particles = e->AsInt();
     if (out.particles < 1 || out.particles > 1000000) e->Fail("must be in [1, 1000000]");
+  }
+  // Convex-region labels.
+  out.regions = num_regions > 0 ? ScenarioRegionSource::kGiven : ScenarioRegionSource::kAutomatic;
+  if (const IniEntry* e = s.Find("regions")) {
+    out.regions =
+        e->AsChoice({"given", "automatic"}) == 0 ? ScenarioRegionSource::kGiven : ScenarioRegionSource::kAutomatic;
+    if (out.regions == ScenarioRegionSource::kGiven && num_regions == 0)
+      e->Fail("needs at least one [pliant.region.NAME] section");
+  }
+  if (const IniEntry* e = s.Find("regions.threshold")) {
+    if (out.regions == ScenarioRegionSource::kGiven) e->Fail("is not used by regions = given");
+    out.regions_threshold = e->AsDouble();
+    if (!(*out.regions_threshold >= 0.0)) e->Fail("must be >= 0 (metres)");
   }
   try {
     sim::Validate(p);

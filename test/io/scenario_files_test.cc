@@ -6,12 +6,14 @@
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
+#include <pliant/sim/convex_region_grid.h>
 
 #include <cmath>
 #include <filesystem>
-#include <functional>
-#include <optional>
 #include <fstream>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -215,6 +217,59 @@ TEST(ScenarioFiles, SimulatorScenesAreTheOriginalBuildersCellForCell) {
     const Eigen::Vector3d p = goal * body->point(i);
     EXPECT_TRUE(In(p.x(), 2, 2.5) && In(p.y(), 2, 2.5) && p.z() > 0.125) << p.transpose();
   }
+}
+
+// The convex regions of the simulator scenes (§3.8), cell for cell: region k of `expected` (a
+// predicate on the cell centre, the builder's half-open intervals) labels exactly the free cells
+// it holds, with bit k of the file's k-th [pliant.region.*].
+void ExpectRegions(const std::string& file, const std::vector<std::string>& names,
+                   const std::vector<std::function<bool(const Eigen::Vector3d&)>>& expected) {
+  const Scenario scenario = LoadScenario(ScenarioFile(file));
+  ASSERT_TRUE(scenario.simulation.has_value()) << file;
+  EXPECT_EQ(scenario.simulation->regions, ScenarioRegionSource::kGiven) << file;
+  ASSERT_EQ(scenario.regions.size(), names.size()) << file;
+  std::vector<sim::ConvexRegionBox> boxes;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    EXPECT_EQ(scenario.regions[k].name, names[k]) << file;
+    boxes.push_back({scenario.regions[k].name, scenario.regions[k].min, scenario.regions[k].max});
+  }
+  const auto environment = BuildEnvironment(scenario);
+  const auto sdf = std::make_shared<const grid::SignedDistanceField>(
+      grid::BuildSignedDistanceField(*environment, [](const DeformationVoxel& v) { return v.is_material(); }));
+  const sim::ConvexRegionGrid regions = sim::ConvexRegionGrid::FromBoxes(sdf, boxes);
+  const grid::GridGeometry& g = environment->geometry();
+  int differing = 0;
+  std::vector<int> labelled(names.size(), 0);
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    const Eigen::Vector3d c = g.CellCenter(g.IndexOf(i));
+    std::uint64_t mask = 0;
+    if (!(*environment)[i].is_material())
+      for (std::size_t k = 0; k < expected.size(); ++k) mask |= expected[k](c) ? std::uint64_t{1} << k : 0;
+    for (std::size_t k = 0; k < expected.size(); ++k) labelled[k] += (mask >> k) & 1;
+    if (regions.masks()[i] == mask) continue;
+    if (++differing <= 5)
+      ADD_FAILURE() << file << ": cell " << g.IndexOf(i).transpose() << " has mask " << regions.masks()[i]
+                    << ", expected " << mask;
+  }
+  EXPECT_EQ(differing, 0) << file;
+  for (std::size_t k = 0; k < names.size(); ++k) EXPECT_GT(labelled[k], 0) << file << " " << names[k];
+}
+
+TEST(ScenarioFiles, SimulatorScenesCarryTheBuildersConvexRegions) {
+  const std::vector<std::string> maze = {"room_left", "room_middle", "room_right", "corridor_top", "corridor_bottom"};
+  const std::vector<std::function<bool(const Eigen::Vector3d&)>> maze_regions = {
+      [](const Eigen::Vector3d& c) { return In(c.x(), 0.5, 3) && In(c.y(), 0.5, 9.5); },
+      [](const Eigen::Vector3d& c) { return In(c.x(), 3.5, 6.5) && In(c.y(), 0.5, 9.5); },
+      [](const Eigen::Vector3d& c) { return In(c.x(), 7, 9.5) && In(c.y(), 0.5, 9.5); },
+      [](const Eigen::Vector3d& c) { return In(c.x(), 0.5, 9.5) && In(c.y(), 7, 9); },
+      [](const Eigen::Vector3d& c) { return In(c.x(), 0.5, 9.5) && In(c.y(), 1, 3); },
+  };
+  ExpectRegions("se2_maze.cfg", maze, maze_regions);
+  ExpectRegions("se2_maze_blocked.cfg", maze, maze_regions);  // the new obstacle's cells: none
+  ExpectRegions(
+      "peg_in_hole.cfg", {"above_block", "hole"},
+      {[](const Eigen::Vector3d& c) { return In(c.x(), 0, 10) && In(c.y(), 0, 10) && In(c.z(), 3, 10); },
+       [](const Eigen::Vector3d& c) { return In(c.x(), 2, 2.5) && In(c.y(), 2, 2.5) && In(c.z(), 0.125, 3); }});
 }
 
 TEST(ScenarioFiles, MultiCostHasTheStoredLayout) {

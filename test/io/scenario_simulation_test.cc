@@ -126,5 +126,67 @@ TEST(ScenarioSimulation, BadInputsNameFileLineKeyAndValue) {
   PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nparticles = 0\n"), ConfigError, "particles = '0'");
 }
 
+// [pliant.region.NAME] sections after a minimal [pliant.sim] (the grid spans (0,0,0)..(2,2,0.1)).
+Scenario ParseRegions(const std::string& sim, const std::string& regions) {
+  return Parse("kp = 1\nvelocity_limit = 1\n" + sim + regions);
+}
+
+TEST(ScenarioSimulation, RegionsAreGivenWithRegionSectionsElseAutomatic) {
+  const Scenario automatic = ParseRegions("", "");
+  EXPECT_EQ(automatic.simulation->regions, ScenarioRegionSource::kAutomatic);
+  EXPECT_FALSE(automatic.simulation->regions_threshold.has_value());
+  EXPECT_TRUE(automatic.regions.empty());
+
+  const Scenario given = ParseRegions("",
+                                      "[pliant.region.b]\nmin = 1 0 0\nmax = 2 2 0.1\n"
+                                      "[pliant.region.a]\nmin = 0 0 0\nmax = 1.05 2 0.1\n");
+  EXPECT_EQ(given.simulation->regions, ScenarioRegionSource::kGiven);
+  ASSERT_EQ(given.regions.size(), 2u);
+  EXPECT_EQ(given.regions[0].name, "b") << "file order is bit order";
+  EXPECT_EQ(given.regions[0].line, 30);
+  EXPECT_EQ(given.regions[1].name, "a");
+  EXPECT_EQ(given.regions[1].min, Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(given.regions[1].max, Eigen::Vector3d(1.05, 2, 0.1));
+
+  const Scenario chosen =
+      ParseRegions("regions = automatic\nregions.threshold = 0.3\n", "[pliant.region.a]\nmin = 0 0 0\nmax = 1 1 0.1\n");
+  EXPECT_EQ(chosen.simulation->regions, ScenarioRegionSource::kAutomatic);
+  EXPECT_EQ(chosen.simulation->regions_threshold, std::optional<double>(0.3));
+  EXPECT_EQ(chosen.regions.size(), 1u) << "still read (and checked)";
+}
+
+TEST(ScenarioSimulation, BadRegionsNameFileLineKeyAndValue) {
+  const std::string a = "[pliant.region.a]\n";
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = 0 0 0\nmax = 2.5 2 0.1\n"), ConfigError,
+                               "t.cfg:32: [pliant.region.a] max = '2.5 2 0.1': lies outside the grid bounds (0, 0, 0) "
+                               ".. (2, 2, 0.1)");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = -0.1 0 0\nmax = 1 1 0.1\n"), ConfigError,
+                               "t.cfg:31: [pliant.region.a] min = '-0.1 0 0': lies outside the grid bounds");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = 1 0 0\nmax = 1 1 0.1\n"), ConfigError,
+                               "t.cfg:32: [pliant.region.a] max = '1 1 0.1': max must exceed min (1, 0, 0)");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = nan 0 0\nmax = 1 1 0.1\n"), ConfigError, "min = 'nan 0 0'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = 0 0 0\n"), ConfigError, "missing required key 'max'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", a + "min = 0 0 0\nmax = 1 1 0.1\nsize = 1 1 1\n"), ConfigError,
+                               "unknown key 'size'");
+  PLIANT_EXPECT_THROWS_MESSAGE(
+      ParseRegions("", a + "min = 0 0 0\nmax = 1 1 0.1\n" + a + "min = 0 0 0\nmax = 1 1 0.1\n"), ConfigError,
+      "duplicate section [pliant.region.a] (first at line 30)");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", "[pliant.region.]\nmin = 0 0 0\nmax = 1 1 0.1\n"), ConfigError,
+                               "needs a name after 'pliant.region.'");
+  std::string many;
+  for (int k = 0; k < 65; ++k) many += "[pliant.region.r" + std::to_string(k) + "]\nmin = 0 0 0\nmax = 1 1 0.1\n";
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("", many), ConfigError,
+                               "[pliant.region.r64] is region 65; at most 64 fit in the 64-bit cell masks");
+  PLIANT_EXPECT_THROWS_MESSAGE(
+      ParseRegions("regions = given\n", ""), ConfigError,
+      "t.cfg:30: [pliant.sim] regions = 'given': needs at least one [pliant.region.NAME] section");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("regions = convex\n", ""), ConfigError, "regions = 'convex'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("regions.threshold = -1\n", ""), ConfigError,
+                               "regions.threshold = '-1': must be >= 0 (metres)");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("regions.threshold = 0.2\n", a + "min = 0 0 0\nmax = 1 1 0.1\n"),
+                               ConfigError, "regions.threshold = '0.2': is not used by regions = given");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseRegions("regions.size = 2\n", ""), ConfigError, "unknown key 'regions.size'");
+}
+
 }  // namespace
 }  // namespace pliant::io

@@ -116,6 +116,16 @@ struct ScenarioMeshes {
   deform::DeformationVoxel rigid = deform::DeformationVoxel::Rigid(1.0f, 1u);
 };
 
+/// A named convex region of free space (`[pliant.region.NAME]`): an axis-aligned world box
+/// whose free cells (by centre, bounds included) carry the region's bit in the simulator's
+/// convex-region labels (sim::ConvexRegionGrid::FromBoxes).
+struct ScenarioRegion {
+  std::string name;                               ///< NAME.
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  ///< `min`, world frame, metres.
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();  ///< `max` (> min on every axis).
+  int line = 0;                                   ///< Line of the section, for errors.
+};
+
 /// A whole scenario, plain data. Every value was range-checked when read.
 struct Scenario {
   std::string source;                               ///< File name it was read from.
@@ -126,6 +136,8 @@ struct Scenario {
   std::optional<ScenarioBody> body;                 ///< Absent only with a `robot` mesh.
   std::optional<ScenarioMeshes> meshes;             ///< Present iff `robot` or `world` is given.
   std::optional<ScenarioSimulation> simulation;     ///< `[pliant.sim]`, if present.
+  /// `[pliant.region.NAME]` in file order, which is bit order (at most 64; inside the grid).
+  std::vector<ScenarioRegion> regions;
 };
 
 /// The meshes of a scenario, loaded (scenario_meshes.cc).
