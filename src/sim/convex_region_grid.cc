@@ -11,6 +11,8 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <sstream>
+#include <string>
 #include <utility>
 
 #include <pliant/core/error.h>
@@ -20,6 +22,13 @@ namespace pliant::sim {
 namespace {
 
 constexpr double kSlack = 1e-9;  // metres, as deform::ShapeContains
+
+// "(x, y, z)" for messages.
+std::string Vec(const Eigen::Vector3d& v) {
+  std::ostringstream out;
+  out << '(' << v.x() << ", " << v.y() << ", " << v.z() << ')';
+  return out.str();
+}
 
 void CheckNames(const std::vector<std::string>& names, const char* who) {
   PLIANT_THROW_UNLESS(
@@ -169,9 +178,9 @@ ConvexRegionGrid::ConvexRegionGrid(grid::VoxelGrid<std::uint64_t> masks, std::ve
   const std::uint64_t allowed = names_.size() >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << names_.size()) - 1;
   for (std::int64_t i = 0; i < masks_.num_cells(); ++i)
     PLIANT_THROW_UNLESS((masks_[i] & ~allowed) == 0, "ConvexRegionGrid: cell "
-                                                         << masks_.geometry().IndexOf(i).transpose() << " has mask 0x"
-                                                         << std::hex << masks_[i] << std::dec << ", but only "
-                                                         << names_.size() << " regions are named");
+                                                         << Vec(masks_.geometry().IndexOf(i).cast<double>())
+                                                         << " has mask 0x" << std::hex << masks_[i] << std::dec
+                                                         << ", but only " << names_.size() << " regions are named");
 }
 
 ConvexRegionGrid ConvexRegionGrid::FromBoxes(const std::shared_ptr<const grid::SignedDistanceField>& sdf,
@@ -182,13 +191,11 @@ ConvexRegionGrid ConvexRegionGrid::FromBoxes(const std::shared_ptr<const grid::S
   CheckNames(names, "ConvexRegionGrid::FromBoxes");
   for (const ConvexRegionBox& r : regions) {
     PLIANT_THROW_UNLESS(r.min_W.allFinite() && r.max_W.allFinite(), "ConvexRegionGrid::FromBoxes: region '"
-                                                                        << r.name << "' has a non-finite corner: min ("
-                                                                        << r.min_W.transpose() << "), max ("
-                                                                        << r.max_W.transpose() << ")");
+                                                                        << r.name << "' has a non-finite corner: min "
+                                                                        << Vec(r.min_W) << ", max " << Vec(r.max_W));
     PLIANT_THROW_UNLESS((r.max_W.array() > r.min_W.array()).all(),
-                        "ConvexRegionGrid::FromBoxes: region '"
-                            << r.name << "' needs max > min on every axis, got min (" << r.min_W.transpose()
-                            << "), max (" << r.max_W.transpose() << ")");
+                        "ConvexRegionGrid::FromBoxes: region '" << r.name << "' needs max > min on every axis, got min "
+                                                                << Vec(r.min_W) << ", max " << Vec(r.max_W));
   }
   const grid::GridGeometry& g = sdf->geometry();
   const grid::VoxelGrid<float>& d = sdf->distances();
@@ -219,8 +226,8 @@ ConvexRegionGrid ConvexRegionGrid::FromBoxes(const std::shared_ptr<const grid::S
           ++labelled;
         }
     PLIANT_THROW_UNLESS(labelled > 0, "ConvexRegionGrid::FromBoxes: region '"
-                                          << r.name << "' (min " << r.min_W.transpose() << ", max "
-                                          << r.max_W.transpose() << ") contains no free cell centre of the grid");
+                                          << r.name << "' (min " << Vec(r.min_W) << ", max " << Vec(r.max_W)
+                                          << ") contains no free cell centre of the grid");
   }
   return ConvexRegionGrid(std::move(masks), std::move(names));
 }

@@ -5,3 +5,4 @@ pliant_add_test(app_scenario_problem_test scenario_problem_test.cc LIBS pliant::
 pliant_add_test(app_robot_problem_test robot_problem_test.cc LIBS pliant::app)
 # The motion validator and every objective agree on which motions exist (random motions).
 pliant_add_test(app_motion_cost_consistency_test motion_cost_consistency_test.cc LIBS pliant::app)
+pliant_add_test(app_simulation_problem_test simulation_problem_test.cc LIBS pliant::app)

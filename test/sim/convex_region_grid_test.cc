@@ -100,7 +100,7 @@ TEST(ConvexRegionGrid, GivenBoxesRejectBadInput) {
   PLIANT_EXPECT_INVALID_ARGUMENT(ConvexRegionGrid::FromBoxes(sdf, {{"a", lo, hi}, {"a", lo, hi}}),
                                  "region name 'a' is repeated");
   PLIANT_EXPECT_INVALID_ARGUMENT(ConvexRegionGrid::FromBoxes(sdf, {{"a", hi, lo}}),
-                                 "region 'a' needs max > min on every axis, got min (0.5 0.5 0.1), max (0 0 0)");
+                                 "region 'a' needs max > min on every axis, got min (0.5, 0.5, 0.1), max (0, 0, 0)");
   PLIANT_EXPECT_INVALID_ARGUMENT(
       ConvexRegionGrid::FromBoxes(sdf, {{"a", lo, Eigen::Vector3d(0.5, 0.5, 0.05)}, {"b", lo, lo}}),
       "region 'b' needs max > min");
@@ -108,7 +108,7 @@ TEST(ConvexRegionGrid, GivenBoxesRejectBadInput) {
                                  "region 'a' has a non-finite corner");
   PLIANT_EXPECT_INVALID_ARGUMENT(
       ConvexRegionGrid::FromBoxes(sdf, {{"far", Eigen::Vector3d(5, 5, 5), Eigen::Vector3d(6, 6, 6)}}),
-      "region 'far' (min 5 5 5, max 6 6 6) contains no free cell centre");
+      "region 'far' (min (5, 5, 5), max (6, 6, 6)) contains no free cell centre");
   std::vector<ConvexRegionBox> many;
   for (int k = 0; k < 65; ++k) many.push_back({"r" + std::to_string(k), lo, hi});
   PLIANT_EXPECT_INVALID_ARGUMENT(ConvexRegionGrid::FromBoxes(sdf, many), "65 regions, at most 64");

@@ -27,6 +27,10 @@
 ///    nearest, until `max_segments` remain (a documented rule rather than a failure, so any
 ///    scene can be labelled).
 ///
+/// Gradient ascent sends a dead end (a hole, a pocket) to the space it opens onto, so the
+/// automatic segments of peg_in_hole are one segment with the hole in it; scenes whose
+/// signature must separate such places label them by hand (FromBoxes).
+///
 /// Free means SDF >= 0 at the cell centre; occupied cells and points outside the grid have
 /// mask 0 (no region: such a point never makes two signatures differ).
 #pragma once
