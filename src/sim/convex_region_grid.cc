@@ -307,6 +307,7 @@ ConvexRegionGrid ConvexRegionGrid::FromSpatialSegments(const std::shared_ptr<con
       path.push_back(c);
       c = up[static_cast<std::size_t>(c)];
     }
+    PLIANT_ASSERT(end[static_cast<std::size_t>(c)] >= 0 || maximum[static_cast<std::size_t>(c)] >= 0);
     const std::int32_t e =
         end[static_cast<std::size_t>(c)] >= 0 ? end[static_cast<std::size_t>(c)] : static_cast<std::int32_t>(c);
     end[static_cast<std::size_t>(c)] = e;

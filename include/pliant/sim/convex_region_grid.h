@@ -15,8 +15,8 @@
 ///    every bound lies on a cell face, never on a centre, so both rules label the same cells.
 ///  - FromSpatialSegments: from every free cell, discrete gradient ascent on the distance field
 ///    (step to the 26-neighbour of largest value until none is larger) to a local maximum.
-///    A connected set of equal-valued cells is one plateau: if any of its cells has a larger
-///    neighbour the plateau drains through it, else the whole plateau is one maximum (the
+///    A connected set of equal-valued cells is one plateau: if some of its cells have a larger
+///    neighbour the rest drain to the nearest of them, else the whole plateau is one maximum (the
 ///    ridge of an even-width corridor, or a slab whose field does not vary along an axis, is
 ///    one maximum, not hundreds). Maxima are then grouped with union-find, as the original
 ///    (voxelized_geometry_tools `UpdateSpatialSegments`) groups cells: two 26-adjacent free
