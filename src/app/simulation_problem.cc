@@ -3,7 +3,10 @@
 /// Implementation of simulation_problem.h.
 #include <pliant/app/simulation_problem.h>
 
+#include <stdexcept>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <pliant/collision/articulated_collision_checker.h>
 #include <pliant/deform/deformation_cost_model.h>
@@ -40,6 +43,37 @@ void CopySettings(const io::ScenarioSimulation& settings, SimulationProblem* pro
   problem->particles = settings.particles;
 }
 
+// The scenario's convex-region labels (see ScenarioSimulation::regions): `given` boxes, or the
+// automatic spatial segments.
+std::shared_ptr<const sim::ConvexRegionGrid> MakeRegions(const io::ScenarioSimulation& settings,
+                                                         const std::vector<io::ScenarioRegion>& regions,
+                                                         const std::string& source,
+                                                         const std::shared_ptr<const grid::SignedDistanceField>& sdf) {
+  if (settings.regions == io::ScenarioRegionSource::kAutomatic) {
+    sim::SpatialSegmentParams params;
+    params.threshold = settings.regions_threshold.value_or(2.0 * sdf->geometry().resolution());
+    return std::make_shared<const sim::ConvexRegionGrid>(sim::ConvexRegionGrid::FromSpatialSegments(sdf, params));
+  }
+  std::vector<sim::ConvexRegionBox> boxes;
+  for (const io::ScenarioRegion& r : regions) boxes.push_back({r.name, r.min, r.max});
+  try {
+    return std::make_shared<const sim::ConvexRegionGrid>(sim::ConvexRegionGrid::FromBoxes(sdf, boxes));
+  } catch (const std::invalid_argument&) {
+    // The reader checked names, count and bounds, so one region has no free cell: find it alone
+    // and name its section.
+    for (std::size_t k = 0; k < boxes.size(); ++k) {
+      try {
+        (void)sim::ConvexRegionGrid::FromBoxes(sdf, {boxes[k]});
+      } catch (const std::invalid_argument& error) {
+        const io::ScenarioRegion& r = regions[k];
+        throw io::ConfigError(
+            source + ":" + std::to_string(r.line) + ": [pliant.region." + r.name + "] " + error.what(), source, r.line);
+      }
+    }
+    throw;
+  }
+}
+
 }  // namespace
 
 SimulationProblem MakeSimulationProblem(const io::Scenario& scenario) {
@@ -59,6 +93,7 @@ SimulationProblem MakeSimulationProblem(const io::Scenario& scenario) {
       if (material.is_material() && mesh_W.num_triangles() > 0) normals->AddTriangles(mesh_W);
   problem.simulator = std::make_shared<const sim::ContactSimulator>(problem.robot, std::move(normals), settings.params);
   CopySettings(settings, &problem);
+  problem.regions = MakeRegions(settings, scenario.regions, scenario.source, environment_model->sdf_ptr());
   problem.start = map.FromPose(scenario.problem.start.ToIsometry());
   problem.goal = map.FromPose(scenario.problem.goal.ToIsometry());
   switch (scenario.problem.state_space) {
@@ -98,6 +133,7 @@ SimulationProblem MakeSimulationProblem(const io::RobotScenario& scenario) {
   problem.simulator = std::make_shared<const sim::ContactSimulator>(
       robot, ShapeNormals(robot->environment_model(), scenario.environment), std::move(params));
   CopySettings(settings, &problem);
+  problem.regions = MakeRegions(settings, {}, scenario.source, robot->environment_model().sdf_ptr());
   problem.start = scenario.start_q;
   problem.goal = scenario.goal_q;
   for (int k = 0; k < tree->num_positions(); ++k)

@@ -229,5 +229,10 @@ TEST(RobotScenario, ReadsTheSimulatorSectionPerJoint) {
             std::string::npos);
 }
 
+TEST(RobotScenario, RejectsRegionSections) {
+  const std::string path = Write("regions", "", "[pliant.region.top]\nmin = -1 -1 0\nmax = 1 1 0.1\n");
+  EXPECT_NE(ConfigErrorOf([&] { LoadRobotScenario(path); }).find(path + ":25: [pliant.region.top]"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace pliant::io

@@ -8,7 +8,9 @@
 /// (SurfaceNormalGrid::AddTriangles). Robot scenarios: the arm's links and tools as point
 /// bodies, every environment shape in the grid (the simulator judges rigid shapes by the grid,
 /// whatever `rigid_environment` says), and self-collision over the exact checker's link pairs.
-/// Every file is read once.
+/// Every file is read once. The convex-region labels of free space (for the CRS particle
+/// clustering of the belief-space planner) come from the scenario's `[pliant.region.NAME]`
+/// boxes or from spatial segments (`[pliant.sim] regions`; robot scenarios: spatial segments).
 #pragma once
 
 #include <memory>
@@ -21,6 +23,7 @@
 #include <pliant/io/scenario.h>
 #include <pliant/model/cost_model.h>
 #include <pliant/sim/contact_simulator.h>
+#include <pliant/sim/convex_region_grid.h>
 
 namespace pliant::app {
 
@@ -29,11 +32,14 @@ struct SimulationProblem {
   std::string name;                                        ///< `[problem] name`.
   std::shared_ptr<const model::CostModel> robot;           ///< The body (or arm) in the scenario's space.
   std::shared_ptr<const sim::ContactSimulator> simulator;  ///< Over the robot and the normals.
-  sim::AxisNoise noise;                                    ///< The scenario's noise (empty: none).
-  std::string noise_model = "none";                        ///< `[pliant.sim] noise`.
-  Eigen::VectorXd start;                                   ///< `[problem] start.*` as a configuration.
-  Eigen::VectorXd goal;                                    ///< `[problem] goal.*` as a configuration.
-  int particles = 24;                                      ///< `[pliant.sim] particles`.
+  /// Convex-region labels over the environment's SDF: the given regions in file order, or the
+  /// automatic spatial segments.
+  std::shared_ptr<const sim::ConvexRegionGrid> regions;
+  sim::AxisNoise noise;              ///< The scenario's noise (empty: none).
+  std::string noise_model = "none";  ///< `[pliant.sim] noise`.
+  Eigen::VectorXd start;             ///< `[problem] start.*` as a configuration.
+  Eigen::VectorXd goal;              ///< `[problem] goal.*` as a configuration.
+  int particles = 24;                ///< `[pliant.sim] particles`.
   /// Names of the configuration's coordinates (x, y, theta; x … qw; the arm's joints).
   std::vector<std::string> coordinates;
   /// True for SE(3) configurations (a quaternion in the last four coordinates).
@@ -43,8 +49,9 @@ struct SimulationProblem {
 };
 
 /// Builds the simulator of a rigid-body scenario (grid and body; mesh worlds as voxels).
-/// @throws io::ConfigError without `[pliant.sim]`, and what the builders and the simulator
-///         reject (e.g. a start in contact is reported when simulating, naming the point).
+/// @throws io::ConfigError without `[pliant.sim]`, or for a given region without a free cell
+///         (naming file, line and region), and what the builders and the simulator reject
+///         (e.g. a start in contact is reported when simulating, naming the point).
 SimulationProblem MakeSimulationProblem(const io::Scenario& scenario);
 
 /// Builds the simulator of a robot scenario. @throws as above, and io::ConfigError/FileError
