@@ -170,22 +170,35 @@ bool ContactSimulator::FindSelfPenetrations(const std::vector<Eigen::Isometry3d>
                                             std::vector<Penetration>* out, PointBounds* bounds) const {
   const BodyField &fa = body_fields_[static_cast<std::size_t>(a)], &fb = body_fields_[static_cast<std::size_t>(b)];
   const Eigen::Isometry3d &X_Wa = poses[static_cast<std::size_t>(a)], &X_Wb = poses[static_cast<std::size_t>(b)];
+  const Eigen::Isometry3d X_ba = X_Wb.inverse() * X_Wa;
+  const auto d = static_cast<std::size_t>(direction);
+  // The broad phase as for the environment (cached bounds, CannotPenetrate), in b's field, with
+  // the pair's own travel: how far any point of a can have moved in b's frame, summed over the
+  // changes of X_ba seen (|Δ(X_ba·c)| + angle(ΔR)·radius). Links close in the chain move little
+  // relative to each other while the arm swings.
+  double* travel = nullptr;
+  if (bounds != nullptr) {
+    travel = &bounds->self_travel[d];
+    if (bounds->self_seen[d]) {
+      const Eigen::Isometry3d& last = bounds->self_last[d];
+      *travel += (X_ba * fa.centre_B - last * fa.centre_B).norm() +
+                 Eigen::AngleAxisd(last.linear().transpose() * X_ba.linear()).angle() * fa.radius;
+    }
+    bounds->self_last[d] = X_ba;
+    bounds->self_seen[d] = 1;
+  }
   // The field of b is positive farther than its margin from b's points.
   if ((X_Wa * fa.centre_B - X_Wb * fb.centre_B).norm() > fa.radius + fb.radius + 2.0 * resolution_) return true;
   const grid::SignedDistanceField& sdf = *fb.sdf;
-  const Eigen::Isometry3d X_ba = X_Wb.inverse() * X_Wa;
   const double tolerance = params_.collision_tolerance_cells * resolution_;
   const deform::PointBody& body = robot_->body_model(a)->body();
-  const auto d = static_cast<std::size_t>(direction);
-  // The broad phase as for the environment (cached bounds, CannotPenetrate), in b's field.
-  // `lower`/`stamp` hold a value and the travel when it was read; relative motion is at most
-  // twice the travel since.
+  // `lower`/`stamp` hold a value and the pair's travel when it was read.
   const auto skip = [&](double* lower, double* stamp, double radius, const Eigen::Vector3d& centre_a) {
-    if (lower != nullptr && CannotPenetrate(*lower, radius, 2.0 * (bounds->travel - *stamp))) return true;
+    if (lower != nullptr && CannotPenetrate(*lower, radius, *travel - *stamp)) return true;
     const double value = sdf.Value(X_ba * centre_a);
     if (lower != nullptr) {
       *lower = value;
-      *stamp = bounds->travel;
+      *stamp = *travel;
     }
     return CannotPenetrate(value, radius, 0.0);
   };
@@ -204,13 +217,13 @@ bool ContactSimulator::FindSelfPenetrations(const std::vector<Eigen::Isometry3d>
       const int i = cluster_points_[static_cast<std::size_t>(j)];
       const auto k = static_cast<std::size_t>(self_point_offset_[d] + i);
       if (bounds != nullptr && params_.broad_phase &&
-          CannotPenetrate(bounds->self_lower[k], 0.0, 2.0 * (bounds->travel - bounds->self_stamp[k])))
+          CannotPenetrate(bounds->self_lower[k], 0.0, *travel - bounds->self_stamp[k]))
         continue;
       const Eigen::Vector3d p_b = X_ba * body.point(i);
       double value = sdf.Value(p_b);
       if (bounds != nullptr) {
         bounds->self_lower[k] = value;
-        bounds->self_stamp[k] = bounds->travel;
+        bounds->self_stamp[k] = *travel;
       }
       if (!(value < -tolerance)) continue;
       Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
@@ -494,6 +507,9 @@ SimulationResult ContactSimulator::Simulate(const model::ConfigurationRef& start
   ws.bounds.cluster_stamp.assign(static_cast<std::size_t>(num_clusters_), 0.0);
   const std::size_t directions = 2 * params_.self_collision_pairs.size();
   ws.bounds.self_body_lower.assign(directions, -std::numeric_limits<double>::infinity());
+  ws.bounds.self_last.assign(directions, Eigen::Isometry3d::Identity());
+  ws.bounds.self_travel.assign(directions, 0.0);
+  ws.bounds.self_seen.assign(directions, 0);
   ws.bounds.self_body_stamp.assign(directions, 0.0);
   ws.bounds.self_cluster_lower.assign(static_cast<std::size_t>(num_self_clusters_),
                                       -std::numeric_limits<double>::infinity());

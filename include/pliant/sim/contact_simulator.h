@@ -52,6 +52,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <pliant/core/random.h>
 #include <pliant/model/cost_model.h>
@@ -187,8 +188,12 @@ class ContactSimulator final {
     std::vector<double> lower, stamp;                  // per point
     std::vector<double> cluster_lower, cluster_stamp;  // per PointCluster
     // The same for self-collision, per direction d (2·pair + 0: a in b, 1: b in a): the body,
-    // its clusters and its points in the other body's field. Two bodies move relative to each
-    // other by at most twice the travel.
+    // its clusters and its points in the other body's field, stamped with the direction's own
+    // travel (a bound on the motion of a's points in b's frame since the first test, summed
+    // over the changes of X_ba seen; X_ba when last seen).
+    std::vector<double> self_travel;
+    std::vector<Eigen::Isometry3d> self_last;
+    std::vector<char> self_seen;
     std::vector<double> self_body_lower, self_body_stamp;        // per direction
     std::vector<double> self_cluster_lower, self_cluster_stamp;  // self_cluster_offset_[d] + local cluster
     std::vector<double> self_lower, self_stamp;                  // self_point_offset_[d] + point
