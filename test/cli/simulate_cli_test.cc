@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// End-to-end tests of `pliant simulate`: the documented JSON keys, the same particles for 1
-/// and 2 threads, noise-free particles all alike, the output files, and clear errors for a
-/// scenario without [pliant.sim], a configuration of the wrong size and an unknown noise model.
+/// and 2 threads, noise-free particles all alike, the output files, a robot scenario (joint
+/// coordinates; shared data, skips when absent), and clear errors for a scenario without
+/// [pliant.sim], a configuration of the wrong size and an unknown noise model.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +28,27 @@ std::string Slurp(const std::filesystem::path& path) {
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();
+}
+
+TEST(PliantSimulate, RunsARobotScenario) {
+  const std::string shared = PLIANT_SHARED_DATA_DIR;
+  if (!std::filesystem::exists(shared + "/example-robot-data")) GTEST_SKIP() << "no shared Panda under " << shared;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pliant_simulate_cli_robot";
+  std::filesystem::remove_all(dir);
+  const CliRun run = RunPliant("simulate " + kScenarios + "panda_peg_in_hole.cfg -D pliant.robot:data_dir=" + shared +
+                               " --particles 2 --json --out " + dir.string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  EXPECT_EQ(j["scenario"], "panda_peg_in_hole");
+  EXPECT_EQ(j["from"].size(), 8u);
+  EXPECT_EQ(j["contact_fraction"], 1.0) << "the peg meets the plate";
+  const std::string csv = Slurp(dir / "particles.csv");
+  EXPECT_NE(csv.find(",panda_joint1,panda_joint2,"), std::string::npos) << "joint names as columns";
+  EXPECT_NE(Slurp(dir / "trajectories.svg").find("<polyline"), std::string::npos);
+  const CliRun bad = RunPliant("simulate " + kScenarios + "panda_peg_in_hole.cfg -D pliant.robot:data_dir=" + shared +
+                               " --from 0,0 --json");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.out.find("has 8 coordinates (panda_joint1,"), std::string::npos) << bad.out;
 }
 
 TEST(PliantSimulate, ReportsTheOutcomeDistributionTheSameForAnyThreadCount) {

@@ -31,9 +31,10 @@ std::string WriteFile(const std::string& name, const std::string& text) {
 // Every state of every solution path OMPL.app ships is valid here. The robot meshes of escape
 // and alpha-1.5 are far from centred, so this holds only with OMPL.app's placement (the vertex
 // mean, not the bounding-box centre: with that, cubicles and Barriers have colliding states).
-// Twistycooler is the exception we could not explain: 17 of its 105 states penetrate the
-// environment by up to 19 units (of a 92-unit robot); no constant offset of the robot centre
-// removes them (docs/benchmarks.md "OMPL.app's shipped paths"). The test pins that count.
+// Twistycooler is the exception: 17 of its 105 states penetrate the environment by up to 19
+// units (of a 92-unit robot), 16 of them only the four <instance_node> copies of its world's
+// library node, which the 2013 path may have been planned without (docs/decisions.md, "OMPL.app
+// places a robot on its vertex mean"). The test pins that count.
 TEST(PliantValidate, OmplAppShippedPathsAreValid) {
   const std::filesystem::path root = std::filesystem::path(PLIANT_SHARED_DATA_DIR) / "omplapp";
   if (!std::filesystem::exists(root)) GTEST_SKIP() << "OMPL.app data not found at " << root;
