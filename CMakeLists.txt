@@ -71,12 +71,14 @@ add_library(pliant_core
   src/deform/clearance_field.cc
   src/deform/deformation_cost_model.cc
   src/deform/material_shape.cc
+  src/deform/object_surfaces.cc
   src/deform/path_cost.cc
   src/deform/point_body.cc
   src/deform/state_cost_kernel.cc
   # Only its target("avx2") functions are AVX2 and they run after a CPU check: the file gets
   # no -mavx2, and no -march flag reaches the exported interface.
   src/deform/state_cost_kernel_avx2.cc
+  src/deform/voxel_topology.cc
   src/model/cost_model.cc
   src/model/kinematic_tree.cc
   src/model/voxelize.cc

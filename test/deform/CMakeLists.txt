@@ -9,6 +9,8 @@ pliant_add_test(deform_deformation_cost_model_gradient_test deformation_cost_mod
 pliant_add_test(deform_path_cost_test path_cost_test.cc)
 pliant_add_test(deform_calibration_test calibration_test.cc)
 pliant_add_test(deform_state_cost_kernel_test state_cost_kernel_test.cc)
+pliant_add_test(deform_voxel_topology_test voxel_topology_test.cc)
+pliant_add_test(deform_object_surfaces_test object_surfaces_test.cc)
 # The non-GNU configuration of the cost kernel header compiles (scalar loop only).
 add_library(deform_state_cost_kernel_fallback_check OBJECT state_cost_kernel_fallback_check.cc)
 target_link_libraries(deform_state_cost_kernel_fallback_check PRIVATE pliant::pliant)
