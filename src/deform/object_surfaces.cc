@@ -101,7 +101,8 @@ class ObjectSurfaces::Shared {
   std::vector<Object> objects_;  // ascending id
 };
 
-ObjectSurfaces::ObjectSurfaces(std::shared_ptr<const grid::VoxelGrid<DeformationVoxel>> environment) {
+ObjectSurfaces::ObjectSurfaces(std::shared_ptr<const grid::VoxelGrid<DeformationVoxel>> environment, bool incremental)
+    : incremental_(incremental) {
   PLIANT_THROW_UNLESS(environment != nullptr, "ObjectSurfaces: the environment grid is null");
   shared_ = std::make_shared<const Shared>(std::move(environment));
 }
@@ -154,13 +155,19 @@ void ObjectSurfaces::Carve(const std::vector<Eigen::Vector3d>& points_W) {
     if (it == carvings_.end() || it->object != object) {
       Carving fresh;
       fresh.object = object;
+      fresh.topology = shared_->objects()[static_cast<std::size_t>(object)].intact;
       it = carvings_.insert(it, std::move(fresh));
     }
     Carving& carving = *it;
     const std::vector<std::int64_t> fresh_cells = Difference(cells, carving.removed);
     if (fresh_cells.empty()) continue;
     carving.removed = Union(carving.removed, fresh_cells);
-    carving.topology.reset();  // its surface changed
+    if (carving.topology) {  // its surface changed: what was known becomes the base of the fast path
+      carving.base = *carving.topology;
+      carving.pending.clear();
+      carving.topology.reset();
+    }
+    carving.pending = Union(carving.pending, fresh_cells);
 
     // Newly removed cells stop being surface; their remaining neighbours in the object become surface.
     const std::uint32_t id = shared_->objects()[static_cast<std::size_t>(object)].id;
@@ -188,8 +195,40 @@ void ObjectSurfaces::Carve(const PointBody& probe, const Eigen::Isometry3d& X_WB
   Carve(points_W);
 }
 
+bool ObjectSurfaces::PendingAreSimple(const Carving& carving) const {
+  const Shared::Object& o = shared_->objects()[static_cast<std::size_t>(carving.object)];
+  const grid::VoxelGrid<DeformationVoxel>& env = shared_->environment();
+  const grid::GridGeometry& g = env.geometry();
+  std::vector<std::int64_t> left = carving.pending;  // pending cells not yet removed, sorted
+  auto present = [&](const GridIndex& c) {
+    if (!g.Contains(c)) return false;
+    const std::int64_t linear = g.LinearIndex(c);
+    if (!InObject(env[linear], o.id)) return false;
+    return !std::binary_search(carving.removed.begin(), carving.removed.end(), linear) ||
+           std::binary_search(left.begin(), left.end(), linear);
+  };
+  // Greedy: remove any pending cell that is simple now, until none is left or none can go.
+  for (bool progress = true; progress && !left.empty();) {
+    progress = false;
+    for (std::size_t k = 0; k < left.size();) {
+      const GridIndex c = g.IndexOf(left[k]);
+      std::uint32_t neighbourhood = 0;
+      for (int i = 0; i < 27; ++i)
+        if (i != 13 && present(c + GridIndex(i % 3 - 1, i / 3 % 3 - 1, i / 9 - 1))) neighbourhood |= 1u << i;
+      if (IsSimpleVoxel(neighbourhood)) {
+        left.erase(left.begin() + static_cast<std::ptrdiff_t>(k));
+        progress = true;
+      } else {
+        ++k;
+      }
+    }
+  }
+  return left.empty();
+}
+
 VoxelTopology ObjectSurfaces::CarvedTopology(const Carving& carving) const {
   if (carving.topology) return *carving.topology;
+  if (incremental_ && carving.pending.size() <= kMaxIncrementalCells && PendingAreSimple(carving)) return carving.base;
   const Shared::Object& o = shared_->objects()[static_cast<std::size_t>(carving.object)];
   const grid::GridGeometry& g = shared_->environment().geometry();
   std::vector<std::uint8_t> mask = o.mask;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <pliant/deform/voxel_topology.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
-#include <numeric>
+#include <cstdlib>
 
 #include <pliant/core/error.h>
 
@@ -171,6 +172,55 @@ VoxelTopology ComputeVoxelTopology(const Eigen::Vector3i& dims, const std::vecto
   const long long chi = object_faces ? EulerFaceAdjacency(v) : EulerVertexAdjacency(v);
   t.holes = static_cast<int>(t.components + t.voids - chi);
   return t;
+}
+
+namespace {
+
+// Neighbour bit masks inside the 3×3×3 cube, for 6- and 26-adjacency.
+struct CubeAdjacency {
+  std::array<std::uint32_t, 27> face{}, any{};
+  CubeAdjacency() {
+    for (int i = 0; i < 27; ++i)
+      for (int j = 0; j < 27; ++j) {
+        const int dx = std::abs(i % 3 - j % 3), dy = std::abs(i / 3 % 3 - j / 3 % 3), dz = std::abs(i / 9 - j / 9);
+        if (i == j || dx > 1 || dy > 1 || dz > 1) continue;
+        any[i] |= 1u << j;
+        if (dx + dy + dz == 1) face[i] |= 1u << j;
+      }
+  }
+};
+
+// Connected pieces of `set` (a subset of the cube), each counted only if it meets `seeds`.
+int CubeComponents(std::uint32_t set, const std::array<std::uint32_t, 27>& adjacency, std::uint32_t seeds) {
+  int count = 0;
+  while (set & seeds) {
+    std::uint32_t piece = 1u << __builtin_ctz(set & seeds), frontier = piece;
+    while (frontier) {
+      const int i = __builtin_ctz(frontier);
+      frontier &= frontier - 1;
+      const std::uint32_t grow = adjacency[i] & set & ~piece;
+      piece |= grow;
+      frontier |= grow;
+    }
+    set &= ~piece;
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
+
+bool IsSimpleVoxel(std::uint32_t neighbourhood) {
+  static const CubeAdjacency adjacency;
+  constexpr std::uint32_t kCube = (1u << 27) - 1, kCentre = 1u << 13;
+  constexpr std::uint32_t kFaces = 1u << 4 | 1u << 10 | 1u << 12 | 1u << 14 | 1u << 16 | 1u << 22;
+  constexpr std::uint32_t kCorners = 1u << 0 | 1u << 2 | 1u << 6 | 1u << 8 | 1u << 18 | 1u << 20 | 1u << 24 | 1u << 26;
+  const std::uint32_t object = neighbourhood & kCube & ~kCentre;
+  const std::uint32_t background = ~neighbourhood & kCube & ~kCentre;
+  // T6(x, X): 6-pieces of the object in the 18-neighbourhood that touch a face neighbour.
+  if (CubeComponents(object & ~kCorners, adjacency.face, kFaces) != 1) return false;
+  // T26(x, X̄): 26-pieces of the background in the 26-neighbourhood.
+  return CubeComponents(background, adjacency.any, background) == 1;
 }
 
 bool IsWellComposed(const Eigen::Vector3i& dims, const std::vector<std::uint8_t>& occupied) {

@@ -86,3 +86,8 @@ if(PLIANT_WITH_OMPL)
                              DEFINES PLIANT_SHARED_DATA_DIR="${PLIANT_SHARED_DATA_DIR}"
                                      PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# Puncture checks per second: a probe carving a soft cube (plain executable, pliant::pliant only).
+add_executable(puncture_benchmark puncture_benchmark.cc)
+target_link_libraries(puncture_benchmark PRIVATE pliant::pliant)
+pliant_set_warnings(puncture_benchmark)

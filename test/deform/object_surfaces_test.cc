@@ -4,8 +4,10 @@
 #include <pliant/deform/object_surfaces.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -196,6 +198,45 @@ TEST(ObjectSurfaces, CarvesWithAPosedPointBody) {
   partway.Carve(probe, X_WB);
   EXPECT_FALSE(partway.Punctured());
   EXPECT_FALSE(partway.RemovedVoxels(1).empty());
+}
+
+// The simple-point fast path must give what the full Euler pass gives: random tilted probes pushed
+// step by step into a block with a cavity, each step a copy of the last, as in a planner tree.
+TEST(ObjectSurfaces, FastPathAgreesWithFullComputation) {
+  auto env = MakeEnv(14);
+  Fill(*env, {2, 2, 2}, {11, 11, 11}, kSoft);
+  Fill(*env, {6, 6, 5}, {7, 7, 6}, DeformationVoxel::Empty());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int punctured = 0, intact = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    ObjectSurfaces fast(env, true), full(env, false);
+    const Eigen::Vector3d entry(u(rng) * 0.03 + 0.07, u(rng) * 0.03 + 0.07, 0.125);
+    const Eigen::Vector3d direction = Eigen::Vector3d(u(rng) * 0.6, u(rng) * 0.6, -1.0).normalized();
+    const double radius = trial % 3 == 0 ? 0.0 : 0.006;
+    for (int step = 1; step <= 14; ++step) {
+      std::vector<Eigen::Vector3d> points;
+      const Eigen::Vector3d tip = entry + direction * (step * kRes);
+      for (double t = 0; t <= step * kRes; t += kRes / 2)
+        for (int k = 0; k < (radius > 0 ? 9 : 1); ++k) {
+          const double angle = k * 0.7;
+          const Eigen::Vector3d offset =
+              radius * (k == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(std::cos(angle), std::sin(angle), 0));
+          points.push_back(tip - direction * t + offset);
+        }
+      ObjectSurfaces fast_child = fast, full_child = full;
+      fast_child.Carve(points);
+      full_child.Carve(points);
+      if (step % 2 == 0) fast_child.UpdateTopology();
+      ASSERT_EQ(fast_child.Object(1).carved, full_child.Object(1).carved) << "trial " << trial << " step " << step;
+      ASSERT_EQ(fast_child.Punctured(), full_child.Punctured());
+      (full_child.Punctured() ? punctured : intact) += 1;
+      fast = fast_child;
+      full = full_child;
+    }
+  }
+  EXPECT_GT(punctured, 50);
+  EXPECT_GT(intact, 50);
 }
 
 TEST(ObjectSurfaces, BorderCellsAreSurface) {

@@ -161,6 +161,50 @@ TEST(VoxelTopology, RejectsBadInput) {
   PLIANT_EXPECT_INVALID_ARGUMENT(IsWellComposed(Eigen::Vector3i(2, 2, -1), {}), "IsWellComposed");
 }
 
+std::uint32_t Bit(int dx, int dy, int dz) { return 1u << ((dx + 1) + 3 * (dy + 1) + 9 * (dz + 1)); }
+
+TEST(VoxelTopology, SimpleVoxels) {
+  EXPECT_FALSE(IsSimpleVoxel(0));                             // an isolated voxel: removing it deletes a piece
+  EXPECT_TRUE(IsSimpleVoxel(Bit(1, 0, 0)));                   // the tip of a stick
+  EXPECT_FALSE(IsSimpleVoxel((1u << 27) - 1));                // an interior voxel: removing it makes a void
+  EXPECT_FALSE(IsSimpleVoxel(Bit(-1, 0, 0) | Bit(1, 0, 0)));  // a bridge: removing it splits
+  EXPECT_FALSE(IsSimpleVoxel(Bit(1, 1, 0)));                  // only a diagonal neighbour: 6-isolated
+  // The floor of a pit (everything but the voxel above): removing it deepens the pit.
+  EXPECT_TRUE(IsSimpleVoxel(((1u << 27) - 1) & ~Bit(0, 0, 1)));
+  // A ring's voxel: all of the plane z = 0 except the opposite side's cell — removing it opens the ring.
+  std::uint32_t ring = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      if (!(dx == 0 && dy == 0)) ring |= Bit(dx, dy, 0);
+  EXPECT_FALSE(IsSimpleVoxel(ring));
+}
+
+// Removing a voxel that IsSimpleVoxel calls simple never changes the counts (random sets).
+TEST(VoxelTopology, RemovingSimpleVoxelsKeepsTopology) {
+  std::mt19937 rng(42);
+  int simple = 0, not_simple = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    Box x({5, 5, 5});
+    std::bernoulli_distribution bit(std::uniform_real_distribution<double>(0.3, 0.8)(rng));
+    for (auto& c : x.cells) c = bit(rng);
+    x.at(2, 2, 2) = 1;
+    std::uint32_t mask = 0;
+    for (int i = 0; i < 27; ++i)
+      if (x.at(1 + i % 3, 1 + i / 3 % 3, 1 + i / 9)) mask |= 1u << i;
+    const VoxelTopology before = ComputeVoxelTopology(x.dims, x.cells);
+    x.at(2, 2, 2) = 0;
+    const VoxelTopology after = ComputeVoxelTopology(x.dims, x.cells);
+    if (IsSimpleVoxel(mask)) {
+      ++simple;
+      ASSERT_EQ(after, before) << "trial " << trial;
+    } else {
+      ++not_simple;
+    }
+  }
+  EXPECT_GE(simple, 500);
+  EXPECT_GE(not_simple, 500);
+}
+
 // The complement Y of X in a box one cell larger, taken with the other adjacency, satisfies
 // (Alexander duality, with the ball outside the box removed): b0(Y) = b2(X) + 1, b1(Y) = b1(X),
 // b2(Y) = b0(X). This checks the Euler method on sets that are not well-composed too.

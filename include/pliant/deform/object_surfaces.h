@@ -45,7 +45,9 @@ struct ObjectPuncture {
 /// not-removed 6-neighbours of the same object as exposed surface (the thesis' −1 / +1 flags);
 /// the environment grid is not modified. Puncture is a change of an object's topology (pieces,
 /// holes, voids) with respect to the intact object, evaluated with ComputeVoxelTopology
-/// (6-connected object) on the object's bounding box, only for objects that were carved.
+/// (6-connected object) on the object's bounding box, only for objects that were carved. When the
+/// cells carved since the last known topology can be removed one by one as simple points
+/// (IsSimpleVoxel) — a probe advancing into tissue — the topology is known without that pass.
 ///
 /// Copies are cheap: the environment and the per-object intact data are shared (immutable); a copy
 /// holds only the carved cells of carved objects (sorted vectors). Copies carve independently.
@@ -54,8 +56,10 @@ class ObjectSurfaces final {
  public:
   /// Extracts the objects and their surfaces and computes their intact topology (linear in the
   /// bounding-box volume of the soft objects).
+  /// @param incremental use the simple-point fast path (false: always the full Euler pass; for tests).
   /// @throws std::invalid_argument if `environment` is null.
-  explicit ObjectSurfaces(std::shared_ptr<const grid::VoxelGrid<DeformationVoxel>> environment);
+  explicit ObjectSurfaces(std::shared_ptr<const grid::VoxelGrid<DeformationVoxel>> environment,
+                          bool incremental = true);
 
   /// Carves the object voxels that the world points lie in. Points outside the grid, in empty
   /// space, in rigid voxels or in voxels of id 0 carve nothing.
@@ -96,15 +100,22 @@ class ObjectSurfaces final {
     int object = 0;                         // index into Shared's objects
     std::vector<std::int64_t> removed;      // sorted environment linear indices
     std::vector<std::int64_t> exposed;      // sorted: not-removed object voxels next to a removed one
-    std::optional<VoxelTopology> topology;  // cache, reset by Carve
+    std::optional<VoxelTopology> topology;  // of the current `removed`; reset by Carve
+    VoxelTopology base;                     // of `removed` without `pending`
+    std::vector<std::int64_t> pending;      // sorted: removed since `base` was known
   };
 
   const Carving* FindCarving(int object) const;
   VoxelTopology CarvedTopology(const Carving& carving) const;
+  bool PendingAreSimple(const Carving& carving) const;
   ObjectPuncture Report(int object, const Carving* carving) const;
   int ObjectIndex(std::uint32_t object_id) const;
 
+  // Above this many pending cells the greedy pass (quadratic at worst) gives way to the full one.
+  static constexpr std::size_t kMaxIncrementalCells = 4096;
+
   std::shared_ptr<const Shared> shared_;
+  bool incremental_ = true;
   std::vector<Carving> carvings_;  // sorted by object; only carved objects
 };
 

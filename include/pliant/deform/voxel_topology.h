@@ -63,6 +63,13 @@ inline VoxelTopology ComputeVoxelTopology(const grid::VoxelGrid<std::uint8_t>& o
   return ComputeVoxelTopology(occupied.geometry().dims(), occupied.values(), adjacency);
 }
 
+/// True if removing the centre voxel of a 3×3×3 neighbourhood from a 6-connected object
+/// (26-connected background) keeps the topology: it is a simple point (Bertrand and Malandain,
+/// 1994: T6(x, X) = 1 and T26(x, X̄) = 1). Bit (dx+1) + 3·(dy+1) + 9·(dz+1) of `neighbourhood` is
+/// set for object voxels, dx, dy, dz in {−1, 0, 1}; the centre bit (13) is ignored. Removing a
+/// sequence of voxels each simple at its turn leaves pieces, holes and voids unchanged.
+bool IsSimpleVoxel(std::uint32_t neighbourhood);
+
 /// True if the set's boundary is a 2-manifold: no 2×2 square of cells with a diagonal pattern and
 /// no 2×2×2 block whose only two cells of one kind are opposite corners (Latecki's critical
 /// configurations), counting the outside of the box as background. Then 6- and 26-adjacency
