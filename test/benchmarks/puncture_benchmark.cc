@@ -20,7 +20,7 @@ using pliant::deform::DeformationVoxel;
 using pliant::deform::ObjectSurfaces;
 using pliant::deform::PointBody;
 
-void Run(double resolution, int repetitions) {
+void Run(double resolution, int repetitions, bool incremental) {
   const double cube = 0.10, margin = 2 * resolution;
   const int n = static_cast<int>(std::lround((cube + 2 * margin) / resolution));
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
@@ -41,7 +41,7 @@ void Run(double resolution, int repetitions) {
   const PointBody probe(points_B, std::vector<DeformationVoxel>(points_B.size(), DeformationVoxel::Rigid(0.0f)));
 
   const auto start_build = std::chrono::steady_clock::now();
-  const ObjectSurfaces root(env);
+  const ObjectSurfaces root(env, incremental);
   const double build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_build).count();
 
@@ -69,14 +69,16 @@ void Run(double resolution, int repetitions) {
   }
   std::printf("resolution %.4f m: grid %d^3, cube %d^3 cells, probe %d points, build %.2f ms\n", resolution, n,
               static_cast<int>(std::lround(cube / resolution)), probe.size(), build_ms);
-  std::printf("  %ld steps (%ld punctured): copy+carve %.1f us, topology %.1f us, %.0f checks/s\n", checks, punctured,
-              1e6 * carve_s / checks, 1e6 * check_s / checks, checks / (carve_s + check_s));
+  std::printf("  %s: %ld steps (%ld punctured): copy+carve %.1f us, topology %.1f us, %.0f checks/s\n",
+              incremental ? "fast path " : "full pass", checks, punctured, 1e6 * carve_s / checks,
+              1e6 * check_s / checks, checks / (carve_s + check_s));
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const int repetitions = argc > 1 ? std::atoi(argv[1]) : 5;
-  for (const double resolution : {0.005, 0.0025}) Run(resolution, repetitions);
+  for (const double resolution : {0.005, 0.0025})
+    for (const bool incremental : {true, false}) Run(resolution, repetitions, incremental);
   return 0;
 }
