@@ -72,18 +72,19 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
 
   DeformationProblem result{
       std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params),
-      ompl_bridge::RigidBodyStateMap(problem.state_space,
-                                     problem.state_space == model::RigidBodySpace::kSE2 ? problem.start.position.z()
-                                                                                        : 0.0),
+      ompl_bridge::RigidBodyStateMap(
+          problem.state_space, problem.state_space == model::RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0),
       nullptr, ompl_bridge::ResolveObjective(options.objective, options.planner_name), nullptr};
   if (exact)
     result.hybrid = std::make_shared<const collision::HybridCostModel>(
         std::make_shared<const model::RigidBodyCostModel>(result.model, result.map.pose_map()),
         std::make_shared<const collision::MeshCollisionChecker>(assets.meshes->robot_B, assets.meshes->rigid_world_W));
 
-  ompl_bridge::PlanningQuery query(scenario.source,
-                                   ompl_bridge::MakeRigidBodyStateSpace(problem.state_space, assets.volume),
-                                   result.checked(), result.cost());
+  ompl_bridge::PlanningQuery query(
+      scenario.source,
+      ompl_bridge::MakeRigidBodyStateSpace(problem.state_space, assets.volume,
+                                           io::ScenarioRotationWeight(scenario, assets.body->radius())),
+      result.checked(), result.cost());
   query.start = result.map.pose_map().FromPose(problem.start.ToIsometry());
   query.goal = result.map.pose_map().FromPose(problem.goal.ToIsometry());
   query.threshold = problem.threshold;

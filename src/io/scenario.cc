@@ -282,6 +282,15 @@ ScenarioBody ReadBodySection(const IniSection& s) {
     if (!(b.sampling.lattice_max.array() >= b.sampling.lattice_min.array()).all())
       hi->Fail("lattice_max must be >= lattice_min on every axis");
   }
+  if (const IniEntry* e = s.Find("rotation_weight")) {
+    if (e->value == "auto") {
+      e->MarkConsumed();
+      b.rotation_weight = 0.0;
+    } else {
+      b.rotation_weight = e->AsDouble();
+      if (!(*b.rotation_weight > 0.0)) e->Fail("must be 'auto' or a weight > 0 (metres per radian)");
+    }
+  }
   s.CheckAllConsumed();
   return b;
 }
@@ -312,6 +321,11 @@ void CheckBodyLattice(const IniSection& body_section, const ScenarioBody& b, std
 }
 
 }  // namespace
+
+double ScenarioRotationWeight(const Scenario& scenario, double body_radius) {
+  if (!scenario.body || !scenario.body->rotation_weight) return 1.0;
+  return *scenario.body->rotation_weight > 0.0 ? *scenario.body->rotation_weight : body_radius;
+}
 
 namespace internal {
 

@@ -18,15 +18,18 @@
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 
-ob::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds) {
+ob::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds,
+                                          double rotation_weight) {
+  PLIANT_THROW_UNLESS(std::isfinite(rotation_weight) && rotation_weight > 0.0,
+                      "MakeRigidBodyStateSpace: rotation_weight must be finite and > 0, got " << rotation_weight);
   const int axes = space == RigidBodySpace::kSE2 ? 2 : 3;
   ob::RealVectorBounds bounds(static_cast<unsigned>(axes));
   for (int a = 0; a < axes; ++a) {
     const double lo = translation_bounds.min()[a], hi = translation_bounds.max()[a];
     PLIANT_THROW_UNLESS(std::isfinite(lo) && std::isfinite(hi) && lo < hi,
-                        "MakeRigidBodyStateSpace(" << ToString(space) << "): translation bounds on axis " << "xyz"[a]
-                                                   << " must be finite with min < max, got [" << lo << ", " << hi
-                                                   << "]");
+                        "MakeRigidBodyStateSpace(" << ToString(space) << "): translation bounds on axis "
+                                                   << "xyz"[a] << " must be finite with min < max, got [" << lo << ", "
+                                                   << hi << "]");
     bounds.setLow(static_cast<unsigned>(a), lo);
     bounds.setHigh(static_cast<unsigned>(a), hi);
   }
@@ -39,11 +42,13 @@ ob::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::Ali
     case RigidBodySpace::kSE2: {
       auto s = std::make_shared<ob::SE2StateSpace>();
       s->setBounds(bounds);
+      s->setSubspaceWeight(1, rotation_weight);
       return s;
     }
     case RigidBodySpace::kSE3: {
       auto s = std::make_shared<ob::SE3StateSpace>();
       s->setBounds(bounds);
+      s->setSubspaceWeight(1, rotation_weight);
       return s;
     }
   }
@@ -86,9 +91,9 @@ void RigidBodyStateMap::ToConfiguration(const ob::State* state, Eigen::VectorXd*
 }
 
 void RigidBodyStateMap::FromConfiguration(const Eigen::Ref<const Eigen::VectorXd>& q, ob::State* state) const {
-  PLIANT_THROW_UNLESS(q.size() == num_positions(), "RigidBodyStateMap(" << ToString(space())
-                                                                        << ")::FromConfiguration: q has " << q.size()
-                                                                        << " coordinates, expected " << num_positions());
+  PLIANT_THROW_UNLESS(q.size() == num_positions(), "RigidBodyStateMap("
+                                                       << ToString(space()) << ")::FromConfiguration: q has "
+                                                       << q.size() << " coordinates, expected " << num_positions());
   switch (space()) {
     case RigidBodySpace::kTranslation3: {
       double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;

@@ -2,13 +2,14 @@
 #include <pliant/app/scenario_problem.h>
 
 #include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/samplers/BridgeTestValidStateSampler.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <pliant/ompl_bridge/deformation_objectives.h>
+#include <pliant/ompl_bridge/planner_registry.h>
 #include <support/expect_throws_message.h>
 
 #include "pliant_test/test_data.h"
@@ -55,6 +56,29 @@ TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
     for (std::size_t k = 1; k < poses.size(); ++k)
       EXPECT_LE((poses[k].translation() - poses[k - 1].translation()).norm(), r + 1e-9);
   }
+}
+
+// `[pliant.body] rotation_weight = auto` weighs rotation by the body's radius: on halfsoft
+// (a 4 cm cube in a 34 cm volume) OMPL's metric makes a radian as long as the whole scene, and
+// stock T-RRT with OMPL's default parameters then crosses the soft half in 1 of 10 runs of
+// 30 s; with the body's radius it crosses every seed in about a second (docs/benchmarks.md).
+TEST(ScenarioProblem, TheBodyRadiusMetricLetsStockTrrtCrossHalfsoft) {
+  const io::Scenario scenario = io::LoadScenario(Scenario("halfsoft.cfg"), {"pliant.body:rotation_weight=auto"});
+  ProblemOptions options;
+  options.planner_name = "trrt";
+  for (const unsigned seed : {1u, 2u, 3u}) {
+    ompl::RNG::setSeed(seed);
+    const DeformationProblem problem = MakeDeformationProblem(scenario, options);
+    const auto* se3 = problem.setup->getStateSpace()->as<ompl::base::CompoundStateSpace>();
+    EXPECT_NEAR(se3->getSubspaceWeight(1), problem.model->body().radius(), 1e-12);
+    problem.setup->setPlanner(PlannerRegistry::Default().Allocate("trrt", problem.setup->getSpaceInformation()));
+    ASSERT_TRUE(problem.setup->solve(60.0)) << seed;
+    EXPECT_TRUE(problem.setup->haveExactSolutionPath()) << seed;
+    EXPECT_TRUE(EvaluatePath(problem, problem.setup->getSolutionPath()).feasible) << seed;
+  }
+  // Without the key the weight is OMPL's.
+  const DeformationProblem plain = MakeDeformationProblem(io::LoadScenario(Scenario("halfsoft.cfg")), options);
+  EXPECT_EQ(plain.setup->getStateSpace()->as<ompl::base::CompoundStateSpace>()->getSubspaceWeight(1), 1.0);
 }
 
 TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCellOnce) {
@@ -108,8 +132,8 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   EXPECT_NE(dynamic_cast<ompl::base::BridgeTestValidStateSampler*>(si->allocValidStateSampler().get()), nullptr);
   // OMPL.app's objective and objective.threshold keys: the objective fills --objective auto, a
   // contradicting explicit one is an error.
-  const io::Scenario length = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=length",
-                                                                           "problem:objective.threshold=0.5"});
+  const io::Scenario length =
+      io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=length", "problem:objective.threshold=0.5"});
   const DeformationProblem by_length = MakeDeformationProblem(length, ProblemOptions{});
   EXPECT_EQ(by_length.objective, ompl_bridge::ObjectiveKind::kLength);
   const auto objective = by_length.setup->getOptimizationObjective();
@@ -119,7 +143,8 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   work.objective = ompl_bridge::ObjectiveKind::kWork;
   PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(length, work), "contradicts [problem] objective = length");
   const io::Scenario clearance = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=max min clearance"});
-  EXPECT_EQ(MakeDeformationProblem(clearance, ProblemOptions{}).objective, ompl_bridge::ObjectiveKind::kMaxMinClearance);
+  EXPECT_EQ(MakeDeformationProblem(clearance, ProblemOptions{}).objective,
+            ompl_bridge::ObjectiveKind::kMaxMinClearance);
   const io::Scenario unknown = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=smoothness"});
   EXPECT_THROW(MakeDeformationProblem(unknown, ProblemOptions{}), io::ConfigError);
   // Context keys OMPL knows are applied.

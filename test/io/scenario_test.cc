@@ -81,8 +81,8 @@ TEST(Scenario, InfersSe2AndSe3AsOmplAppDoes) {
       "se2.cfg");
   EXPECT_EQ(se2.problem.state_space, RigidBodySpace::kSE2);
   EXPECT_EQ(se2.problem.start.theta, 1.5);
-  EXPECT_TRUE(se2.problem.start.ToIsometry().isApprox(
-      Eigen::Translation3d(0.05, 0.05, 0) * Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitZ())));
+  EXPECT_TRUE(se2.problem.start.ToIsometry().isApprox(Eigen::Translation3d(0.05, 0.05, 0) *
+                                                      Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitZ())));
   const Scenario se3 = ParseScenario(
       "[problem]\nstart.x = 0.05\nstart.y = 0.05\nstart.z = 0.05\nstart.axis.x = 2\nstart.axis.y = 0\n"
       "start.axis.z = 0\nstart.theta = 0.5\ngoal.x = 0.1\ngoal.y = 0.1\ngoal.z = 0.05\ngoal.axis.x = 0\n"
@@ -120,13 +120,26 @@ TEST(Scenario, KeepsOmplAppKeysForLaterLayers) {
   EXPECT_EQ(s.problem.control, "blimp");
   EXPECT_EQ(s.problem.threshold, 0.01);
   ASSERT_EQ(s.problem.ompl_context.size(), 2u);
-  EXPECT_EQ(s.problem.ompl_context[0], std::make_pair(std::string("longest_valid_segment_fraction"),
-                                                      std::string("0.005")));
+  EXPECT_EQ(s.problem.ompl_context[0],
+            std::make_pair(std::string("longest_valid_segment_fraction"), std::string("0.005")));
   // Meshes are loaded when building, not when reading.
   // A missing mesh is the mesh file's FileError (naming the scenario), not a ConfigError.
   const std::string missing = "r.dae: cannot open mesh file (no such file) (a mesh of scenario k.cfg)";
   EXPECT_EQ(test::FileErrorOf([&] { BuildEnvironment(s); }), missing);
   EXPECT_EQ(test::FileErrorOf([&] { BuildBody(s); }), missing);
+}
+
+TEST(Scenario, ReadsTheRotationWeight) {
+  const std::string file = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/halfsoft.cfg";
+  EXPECT_EQ(ScenarioRotationWeight(LoadScenario(file), 0.5), 1.0) << "OMPL's without the key";
+  EXPECT_EQ(ScenarioRotationWeight(LoadScenario(file, {"pliant.body:rotation_weight=auto"}), 0.5), 0.5);
+  EXPECT_EQ(ScenarioRotationWeight(LoadScenario(file, {"pliant.body:rotation_weight=0.25"}), 0.5), 0.25);
+  for (const char* bad : {"0", "-1", "nan", "fast"})
+    EXPECT_NE(test::ConfigErrorOf([&] {
+                LoadScenario(file, {std::string("pliant.body:rotation_weight=") + bad});
+              }).find("[pliant.body] rotation_weight = '" + std::string(bad) + "'"),
+              std::string::npos)
+        << bad;
 }
 
 TEST(Scenario, MissingFilesAreFileErrors) {
@@ -172,16 +185,16 @@ TEST(Scenario, GridFromMinMaxOriginRpyPaddingAndPolicy) {
   const auto env = BuildEnvironment(s);
   // The wall x ∈ [0.09, 0.11] grows by the 0.01 m padding to [0.08, 0.12]; cell i has its
   // centre at x = (i + ½)·0.01; cell row j = 15 is at y = 0.055.
-  EXPECT_EQ(env->at({7, 15, 5}), DeformationVoxel::Empty());  // x = 0.075
-  EXPECT_EQ(env->at({8, 15, 5}).sensitivity, 2.0f);           // x = 0.085, wall only when padded
-  EXPECT_EQ(env->at({11, 15, 5}).sensitivity, 2.0f);          // x = 0.115
+  EXPECT_EQ(env->at({7, 15, 5}), DeformationVoxel::Empty());   // x = 0.075
+  EXPECT_EQ(env->at({8, 15, 5}).sensitivity, 2.0f);            // x = 0.085, wall only when padded
+  EXPECT_EQ(env->at({11, 15, 5}).sensitivity, 2.0f);           // x = 0.115
   EXPECT_EQ(env->at({12, 15, 5}), DeformationVoxel::Empty());  // x = 0.125
   const auto unpadded =
       BuildEnvironment(ParseScenario(With("dims = 20 20 10\n", "min = 0 -0.1 0\nmax = 0.2 0.1 0.1\n"), "u.cfg"));
   EXPECT_EQ(unpadded->at({8, 15, 5}), DeformationVoxel::Empty());
   EXPECT_EQ(unpadded->at({9, 15, 5}).sensitivity, 2.0f);
-  const Scenario r = ParseScenario(With("dims = 20 20 10\n", "dims = 20 20 10\norigin = 1 2 3\nrpy = 0 0 1.5\n"),
-                                   "r.cfg");
+  const Scenario r =
+      ParseScenario(With("dims = 20 20 10\n", "dims = 20 20 10\norigin = 1 2 3\nrpy = 0 0 1.5\n"), "r.cfg");
   EXPECT_EQ(r.grid->X_WG.translation(), Eigen::Vector3d(1, 2, 3));
   EXPECT_TRUE(r.grid->X_WG.linear().isApprox(Eigen::AngleAxisd(1.5, Eigen::Vector3d::UnitZ()).toRotationMatrix()));
 }
@@ -199,16 +212,16 @@ TEST(Scenario, ShapesApplyInFileOrderAndEmptyCarvesHoles) {
   EXPECT_EQ(s.materials[1].voxel.object_id, 7u);
   EXPECT_TRUE(std::isinf(s.materials[1].voxel.sensitivity));
   const auto env = BuildEnvironment(s);
-  EXPECT_EQ(env->at({10, 10, 5}), DeformationVoxel::Empty());          // the cylinder (axis along y) carved it
-  EXPECT_EQ(env->at({10, 10, 9}).sensitivity, 2.0f);                   // outside the radius
+  EXPECT_EQ(env->at({10, 10, 5}), DeformationVoxel::Empty());  // the cylinder (axis along y) carved it
+  EXPECT_EQ(env->at({10, 10, 9}).sensitivity, 2.0f);           // outside the radius
   EXPECT_EQ(env->at({1, 1, 1}).object_id, 7u);
 }
 
 TEST(Scenario, AutoObjectIdsSkipExplicitOnes) {
-  const Scenario s = ParseScenario(
-      With("[pliant.box.wall]", "[pliant.material.a]\ndeformability = 0\nsensitivity = 1\nobject_id = 1\n"
-                                "[pliant.material.b]\ndeformability = 0\nsensitivity = 1\n[pliant.box.wall]"),
-      "ids.cfg");
+  const Scenario s = ParseScenario(With("[pliant.box.wall]",
+                                        "[pliant.material.a]\ndeformability = 0\nsensitivity = 1\nobject_id = 1\n"
+                                        "[pliant.material.b]\ndeformability = 0\nsensitivity = 1\n[pliant.box.wall]"),
+                                   "ids.cfg");
   ASSERT_EQ(s.materials.size(), 3u);
   EXPECT_EQ(s.materials[0].voxel.object_id, 2u);  // wall: 1 is taken by a
   EXPECT_EQ(s.materials[1].voxel.object_id, 1u);
@@ -227,8 +240,8 @@ TEST(Scenario, BodyLatticeAndIncludeEmpty) {
 }
 
 TEST(Scenario, OverridesChangeValuesAndRejectUnknownNames) {
-  const Scenario s = ParseScenario(kBase, "o.cfg", {"pliant.material.wall:deformability=0", "pliant.grid:padding=0.01",
-                                                    "problem:start.x=0.06"});
+  const Scenario s = ParseScenario(
+      kBase, "o.cfg", {"pliant.material.wall:deformability=0", "pliant.grid:padding=0.01", "problem:start.x=0.06"});
   EXPECT_EQ(s.materials[0].voxel.deformability, 0.0f);
   EXPECT_EQ(s.grid->padding, 0.01);
   EXPECT_EQ(s.problem.start.position.x(), 0.06);
@@ -245,7 +258,8 @@ TEST(Scenario, OverridesChangeValuesAndRejectUnknownNames) {
 // ------------------------------------------------------------------- bad inputs, one class each
 
 TEST(ScenarioBadInput, NaN) {
-  EXPECT_EQ(ParseError(With("start.y = 0.05", "start.y = nan")), "s.cfg:4: [problem] start.y = 'nan': NaN is not allowed");
+  EXPECT_EQ(ParseError(With("start.y = 0.05", "start.y = nan")),
+            "s.cfg:4: [problem] start.y = 'nan': NaN is not allowed");
 }
 
 TEST(ScenarioBadInput, NegativeDeformability) {
@@ -307,8 +321,9 @@ TEST(ScenarioBadInput, GoalOutsideTheVolumeAndEmptyVolume) {
   EXPECT_NE(ParseError(With("goal.z = 0.05\n", "goal.z = 0.05\nvolume.min.x = 0\n"))
                 .find("[problem] is missing required key 'volume.max.x'"),
             std::string::npos);
-  EXPECT_EQ(ParseError(With("goal.z = 0.05\n", "goal.z = 0.05\nvolume.min.x = 0\nvolume.min.y = 0\nvolume.min.z = "
-                                               "0\nvolume.max.x = 0\nvolume.max.y = 1\nvolume.max.z = 1\n")),
+  EXPECT_EQ(ParseError(With("goal.z = 0.05\n",
+                            "goal.z = 0.05\nvolume.min.x = 0\nvolume.min.y = 0\nvolume.min.z = "
+                            "0\nvolume.max.x = 0\nvolume.max.y = 1\nvolume.max.z = 1\n")),
             "s.cfg:12: [problem] volume.max.x = '0': must exceed volume.min.x = 0");
 }
 
@@ -316,7 +331,8 @@ TEST(ScenarioBadInput, MissingRequiredKeysAndSections) {
   EXPECT_EQ(ParseError(With("goal.y = 0.15\n", "")), "s.cfg:1: [problem] is missing required key 'goal.y'");
   EXPECT_EQ(ParseError(With("sensitivity = 2\n", "")),
             "s.cfg:12: [pliant.material.wall] is missing required key 'sensitivity'");
-  EXPECT_EQ(ParseError(With("material = wall\n", "")), "s.cfg:15: [pliant.box.wall] is missing required key 'material'");
+  EXPECT_EQ(ParseError(With("material = wall\n", "")),
+            "s.cfg:15: [pliant.box.wall] is missing required key 'material'");
   EXPECT_EQ(ParseError(With("dims = 20 20 10\n", "")),
             "s.cfg:9: [pliant.grid] is missing required key 'dims' (or 'min' and 'max')");
   EXPECT_EQ(ParseError(With("size = 0.02 0.2 0.1\n", "")),
@@ -376,16 +392,19 @@ TEST(ScenarioBadInput, BadGridAndBodyOptions) {
   EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n",
                             "[pliant.body]\nresolution = 0.01\nlattice_min = 0 0 0\nlattice_max = 1 -1 1\n")),
             "s.cfg:22: [pliant.body] lattice_max = '1 -1 1': lattice_max must be >= lattice_min on every axis");
-  EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\nlattice_min = 0 0 0\n")),
-            "s.cfg:19: [pliant.body] needs both lattice_min and lattice_max, or neither");
+  EXPECT_EQ(
+      ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\nlattice_min = 0 0 0\n")),
+      "s.cfg:19: [pliant.body] needs both lattice_min and lattice_max, or neither");
   // A lattice range too large for the cap blames the range, not the resolution.
-  EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\n"
-                                                                 "lattice_min = -9999 -9999 -9999\n"
-                                                                 "lattice_max = 9999 9999 9999\n"))
+  EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n",
+                            "[pliant.body]\nresolution = 0.01\n"
+                            "lattice_min = -9999 -9999 -9999\n"
+                            "lattice_max = 9999 9999 9999\n"))
                 .rfind("s.cfg:22: [pliant.body] lattice_max = '9999 9999 9999': the body lattice of", 0),
             0u);
-  EXPECT_EQ(ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\ninclude_empty = 2\n")),
-            "s.cfg:21: [pliant.body] include_empty = '2': expected true/false, 1/0, yes/no or on/off");
+  EXPECT_EQ(
+      ParseError(With("[pliant.body]\nresolution = 0.01\n", "[pliant.body]\nresolution = 0.01\ninclude_empty = 2\n")),
+      "s.cfg:21: [pliant.body] include_empty = '2': expected true/false, 1/0, yes/no or on/off");
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <support/expect_throws_message.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -45,11 +46,33 @@ TEST(RigidBodySpace, MakeSpacesWithBounds) {
   EXPECT_EQ(se3->as<ob::SE3StateSpace>()->getBounds().low.size(), 3u);
 }
 
+TEST(RigidBodySpace, TheRotationWeightScalesRotationDistancesOnly) {
+  for (const RigidBodySpace kind : {RigidBodySpace::kSE2, RigidBodySpace::kSE3}) {
+    SCOPED_TRACE(ToString(kind));
+    const RigidBodyStateMap map(kind);
+    const auto one = MakeRigidBodyStateSpace(kind, kBox), tenth = MakeRigidBodyStateSpace(kind, kBox, 0.1);
+    Eigen::VectorXd qa = map.pose_map().FromPose(Eigen::Isometry3d::Identity());
+    Eigen::VectorXd turned =
+        map.pose_map().FromPose(Eigen::Isometry3d(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ())));
+    Eigen::VectorXd moved = map.pose_map().FromPose(Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.5, 0.0)));
+    const auto distance = [&](const ob::StateSpacePtr& space, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+      ob::ScopedState<> sa(space), sb(space);
+      map.FromConfiguration(a, sa.get());
+      map.FromConfiguration(b, sb.get());
+      return space->distance(sa.get(), sb.get());
+    };
+    EXPECT_NEAR(distance(tenth, qa, turned), 0.1 * distance(one, qa, turned), 1e-12);
+    EXPECT_NEAR(distance(tenth, qa, moved), distance(one, qa, moved), 1e-12);
+  }
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeRigidBodyStateSpace(RigidBodySpace::kSE3, kBox, 0.0), "rotation_weight");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeRigidBodyStateSpace(RigidBodySpace::kSE3, kBox, std::nan("")), "rotation_weight");
+}
+
 TEST(RigidBodySpace, RejectsBadBounds) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(MakeRigidBodyStateSpace(RigidBodySpace::kSE3, Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0),
-                                                                                 Eigen::Vector3d(1, 1, 0))),
+  EXPECT_THROW(MakeRigidBodyStateSpace(RigidBodySpace::kSE3,
+                                       Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0))),
                std::invalid_argument);
   EXPECT_THROW(MakeRigidBodyStateSpace(RigidBodySpace::kTranslation3,
                                        Eigen::AlignedBox3d(Eigen::Vector3d(0, nan, 0), Eigen::Vector3d(1, 1, 1))),
@@ -61,7 +84,8 @@ TEST(RigidBodySpace, RejectsBadBounds) {
   EXPECT_NO_THROW(MakeRigidBodyStateSpace(RigidBodySpace::kSE2,
                                           Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 0))));
   try {
-    MakeRigidBodyStateSpace(RigidBodySpace::kSE2, Eigen::AlignedBox3d(Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(1, 1, 1)));
+    MakeRigidBodyStateSpace(RigidBodySpace::kSE2,
+                            Eigen::AlignedBox3d(Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(1, 1, 1)));
     FAIL() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("axis x"), std::string::npos) << e.what();

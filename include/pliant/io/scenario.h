@@ -46,20 +46,20 @@ struct ScenarioPose {
 
 /// The `[problem]` section (OMPL.app key names).
 struct ScenarioProblem {
-  std::string name;                            ///< `name`; defaults to the file's stem.
+  std::string name;                                   ///< `name`; defaults to the file's stem.
   RigidBodySpace state_space = RigidBodySpace::kSE2;  ///< `statespace`, or inferred (OMPL.app rules).
-  ScenarioPose start;                          ///< `start.*`.
-  ScenarioPose goal;                           ///< `goal.*`.
+  ScenarioPose start;                                 ///< `start.*`.
+  ScenarioPose goal;                                  ///< `goal.*`.
   /// `volume.min.*`/`volume.max.*`: bounds of the body origin's position (SE(2): z = [0, 0]).
   /// Absent: later layers use PlanningVolume().
   std::optional<Eigen::AlignedBox3d> volume;
-  double threshold = 1e-6;                     ///< `threshold`: goal tolerance (OMPL.app default).
-  std::string robot;                           ///< `robot` mesh as written (see ScenarioMeshes).
-  std::string world;                           ///< `world` mesh as written (see ScenarioMeshes).
-  std::string objective;                       ///< `objective` name, checked by later layers.
-  std::optional<double> objective_threshold;   ///< `objective.threshold`.
-  std::string control;                         ///< `control` system name (kept for later layers).
-  std::optional<double> turning_radius;        ///< `turningradius` (OMPL.app car spaces).
+  double threshold = 1e-6;                    ///< `threshold`: goal tolerance (OMPL.app default).
+  std::string robot;                          ///< `robot` mesh as written (see ScenarioMeshes).
+  std::string world;                          ///< `world` mesh as written (see ScenarioMeshes).
+  std::string objective;                      ///< `objective` name, checked by later layers.
+  std::optional<double> objective_threshold;  ///< `objective.threshold`.
+  std::string control;                        ///< `control` system name (kept for later layers).
+  std::optional<double> turning_radius;       ///< `turningradius` (OMPL.app car spaces).
   /// OMPL SpaceInformation parameters OMPL.app passes through from `[problem]`
   /// (longest_valid_segment_fraction, valid_segment_count_factor, projection.cellsize_factor,
   /// sampler), as (key, value) in file order.
@@ -68,17 +68,17 @@ struct ScenarioProblem {
 
 /// A named material (`[pliant.material.NAME]`).
 struct ScenarioMaterial {
-  std::string name;                 ///< NAME.
-  deform::DeformationVoxel voxel;   ///< D, S and object id (auto-assigned ids are > 0).
+  std::string name;                ///< NAME.
+  deform::DeformationVoxel voxel;  ///< D, S and object id (auto-assigned ids are > 0).
 };
 
 /// The environment grid (`[pliant.grid]`).
 struct ScenarioGrid {
-  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  ///< `origin` and `rpy`, or `min`.
-  double resolution = 0.0;                                  ///< Cell edge, metres.
-  Eigen::Vector3i dims = Eigen::Vector3i::Zero();           ///< Cells along x, y, z.
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();                            ///< `origin` and `rpy`, or `min`.
+  double resolution = 0.0;                                                           ///< Cell edge, metres.
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();                                    ///< Cells along x, y, z.
   deform::OutOfBoundsPolicy out_of_bounds = deform::OutOfBoundsPolicy::kInfeasible;  ///< Outside the grid.
-  double padding = 0.0;                                     ///< Obstacle padding, metres (§1.8).
+  double padding = 0.0;  ///< Obstacle padding, metres (§1.8).
   std::size_t max_memory_bytes = static_cast<std::size_t>(kDefaultMaxMemoryMb) << 20;  ///< Grid cap.
 
   /// The grid's geometry (validated when the file was read).
@@ -90,6 +90,9 @@ struct ScenarioBody {
   double resolution = 0.0;                    ///< Point spacing, metres.
   deform::PointBodySamplingParams sampling;   ///< include_empty, lattice range.
   std::vector<deform::MaterialShape> shapes;  ///< `[pliant.body.box.*]`, `[pliant.body.cylinder.*]`.
+  /// `rotation_weight`: metres per radian of rotation in the state space's distance (se2, se3).
+  /// nullopt: OMPL's 1; 0 stands for `auto`, the body's radius (ScenarioRotationWeight).
+  std::optional<double> rotation_weight;
 };
 
 /// Cells along the longest side of a mesh world's grid when `[pliant.mesh] resolution` is absent.
@@ -97,19 +100,19 @@ inline constexpr int kDefaultMeshGridCells = 200;
 
 /// A world-mesh scene node with its own material (`[pliant.mesh.NODE] material = NAME`).
 struct ScenarioMeshNode {
-  std::string node;                  ///< Node name as io::LoadMeshParts reports it.
-  std::string material_name;         ///< NAME of a `[pliant.material.NAME]` (or `rigid`).
+  std::string node;                   ///< Node name as io::LoadMeshParts reports it.
+  std::string material_name;          ///< NAME of a `[pliant.material.NAME]` (or `rigid`).
   deform::DeformationVoxel material;  ///< That material.
-  int line = 0;                      ///< Line of the section, for errors.
+  int line = 0;                       ///< Line of the section, for errors.
 };
 
 /// OMPL.app mesh robot and world (`[problem] robot`/`world`, `[pliant.mesh]`); present iff
 /// either key is. Meshes are read in OMPL.app's frame (io::MeshFrame::kAsImported), the robot
 /// recentred on its bounding-box centre as OMPL.app does.
 struct ScenarioMeshes {
-  std::string robot;        ///< Resolved robot path, empty if none.
-  std::string world;        ///< Resolved world path, empty if none.
-  double resolution = 0.0;  ///< `resolution`: cell edge and body point spacing; 0: default.
+  std::string robot;                    ///< Resolved robot path, empty if none.
+  std::string world;                    ///< Resolved world path, empty if none.
+  double resolution = 0.0;              ///< `resolution`: cell edge and body point spacing; 0: default.
   std::vector<ScenarioMeshNode> nodes;  ///< `[pliant.mesh.NODE]` in file order.
   /// Material of every world node not named in `nodes`, and of the robot: rigid, S 1, with an
   /// object id above every material's.
@@ -128,17 +131,22 @@ struct ScenarioRegion {
 
 /// A whole scenario, plain data. Every value was range-checked when read.
 struct Scenario {
-  std::string source;                               ///< File name it was read from.
-  ScenarioProblem problem;                          ///< `[problem]`.
-  std::vector<ScenarioMaterial> materials;          ///< Materials in file order (not `empty`).
-  std::optional<ScenarioGrid> grid;                 ///< Absent only with a `world` mesh.
+  std::string source;                                     ///< File name it was read from.
+  ScenarioProblem problem;                                ///< `[problem]`.
+  std::vector<ScenarioMaterial> materials;                ///< Materials in file order (not `empty`).
+  std::optional<ScenarioGrid> grid;                       ///< Absent only with a `world` mesh.
   std::vector<deform::MaterialShape> environment_shapes;  ///< World-frame shapes in file order.
-  std::optional<ScenarioBody> body;                 ///< Absent only with a `robot` mesh.
-  std::optional<ScenarioMeshes> meshes;             ///< Present iff `robot` or `world` is given.
-  std::optional<ScenarioSimulation> simulation;     ///< `[pliant.sim]`, if present.
+  std::optional<ScenarioBody> body;                       ///< Absent only with a `robot` mesh.
+  std::optional<ScenarioMeshes> meshes;                   ///< Present iff `robot` or `world` is given.
+  std::optional<ScenarioSimulation> simulation;           ///< `[pliant.sim]`, if present.
   /// `[pliant.region.NAME]` in file order, which is bit order (at most 64; inside the grid).
   std::vector<ScenarioRegion> regions;
 };
+
+/// The weight of rotation in the planning space's distance: `[pliant.body] rotation_weight`
+/// (`auto`: `body_radius`, the largest distance of a body point from the body origin), or 1
+/// (OMPL's) without it.
+double ScenarioRotationWeight(const Scenario& scenario, double body_radius);
 
 /// The meshes of a scenario, loaded (scenario_meshes.cc).
 struct ScenarioMeshData {
@@ -160,8 +168,8 @@ ScenarioMeshData LoadScenarioMeshes(const Scenario& scenario);
 /// then the world groups (all, or only the deformable ones when `include_rigid` is false),
 /// then the environment shapes. @throws ConfigError as BuildEnvironment.
 std::shared_ptr<grid::VoxelGrid<deform::DeformationVoxel>> BuildMeshEnvironment(const Scenario& scenario,
-                                                                               const ScenarioMeshData& meshes,
-                                                                               bool include_rigid);
+                                                                                const ScenarioMeshData& meshes,
+                                                                                bool include_rigid);
 
 /// Out-of-bounds policy of the scenario's cost model: `[pliant.grid] out_of_bounds`, or `free`
 /// for a mesh world without `[pliant.grid]` (nothing lies outside the world's bounds).

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include <Eigen/Geometry>
 #include <ompl/base/State.h>
 #include <ompl/base/StateSpace.h>
+#include <Eigen/Geometry>
 
 #include <pliant/model/rigid_body_pose_map.h>
 #include <pliant/model/rigid_body_space.h>
@@ -22,9 +22,15 @@ using model::RigidBodySpace;
 using model::ToString;
 
 /// An OMPL state space of the given kind with translation bounds. SE(2) uses the x and y rows
-/// of the box only (its z is the plane height of the RigidBodyStateMap).
-/// @throws std::invalid_argument if a used bound is not finite or min >= max (naming the axis).
-ompl::base::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds);
+/// of the box only (its z is the plane height of the RigidBodyStateMap). `rotation_weight`
+/// (se2, se3) weighs the rotation subspace in the distance, metres per radian: OMPL's 1 makes
+/// a radian as long as a metre, so in a scene a few body lengths across most of a planner's
+/// step is rotation; the body's radius makes a unit of distance move no point much more than a
+/// unit of length (docs/decisions.md).
+/// @throws std::invalid_argument if a used bound is not finite or min >= max (naming the axis),
+///         or for a weight that is not finite and > 0.
+ompl::base::StateSpacePtr MakeRigidBodyStateSpace(RigidBodySpace space, const Eigen::AlignedBox3d& translation_bounds,
+                                                  double rotation_weight = 1.0);
 
 /// Converts states of a MakeRigidBodyStateSpace space to configurations (the coordinates of
 /// model::RigidBodyPoseMap: R^3 (x, y, z), SE(2) (x, y, yaw), SE(3) (x, y, z, qx, qy, qz, qw))
