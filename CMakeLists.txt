@@ -83,6 +83,8 @@ add_library(pliant_core
   src/model/kinematic_tree.cc
   src/model/voxelize.cc
   src/planning/deformation_astar.cc
+  # learning: the probe-insertion task (issue 12)
+  src/learning/probe_task.cc
   src/sim/contact_simulator.cc
   src/sim/convex_region_grid.cc
   src/sim/surface_normal_grid.cc)

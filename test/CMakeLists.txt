@@ -19,6 +19,7 @@ add_subdirectory(deform)
 add_subdirectory(planning)
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(learning)
 pliant_add_test(support_rank_correlation_test support/rank_correlation_test.cc)
 if(PLIANT_WITH_OMPL)
   add_subdirectory(collision)
@@ -32,6 +33,8 @@ endif()
 # Umbrella headers: each compiles alone (one generated file per umbrella, compiled with the tests
 # against its layer's target), and each includes every public header of its folder (a ctest).
 set(pliant_umbrella_layers core grid deform model planning sim)
+list(APPEND pliant_umbrella_layers learning)  # issue 12
+set(pliant_umbrella_target_learning pliant::pliant)
 set(pliant_umbrella_target_core pliant::pliant)
 set(pliant_umbrella_target_grid pliant::pliant)
 set(pliant_umbrella_target_deform pliant::pliant)

@@ -10,6 +10,7 @@ add_library(pliant_io
   scenario.cc
   scenario_problem.cc
   scenario_simulation.cc
+  probe_task_section.cc  # [pliant.probe], issue 12
   xml_depth.cc)
 add_library(pliant::io ALIAS pliant_io)
 set_target_properties(pliant_io PROPERTIES EXPORT_NAME io OUTPUT_NAME pliant_io)

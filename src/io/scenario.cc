@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include <pliant/io/probe_task_section.h>
 #include <pliant/model/rigid_body_pose_map.h>
 #include <pliant/sim/convex_region_grid.h>
 
@@ -348,10 +349,16 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
                                ini.SectionsWithPrefix(kRegionPrefix).size());
   }
 
+  if (const IniSection* probe_section = ini.FindSection("pliant.probe")) {
+    if (robot) probe_section->Fail("is not supported in robot scenarios: the probe task is a rigid-body task");
+    scenario->probe = ReadProbeTaskSection(*probe_section);
+  }
+
   // Every other [pliant.*] section, in file order: shapes, or an error naming what is known.
   for (const IniSection* s : ini.SectionsWithPrefix("pliant.")) {
     const std::string& name = s->name();
-    if (name == "pliant.grid" || name == "pliant.sim" || StartsWith(name, kMaterialPrefix)) continue;
+    if (name == "pliant.grid" || name == "pliant.sim" || name == "pliant.probe" || StartsWith(name, kMaterialPrefix))
+      continue;
     if (robot && (name == "pliant.robot" || StartsWith(name, kToolPrefix))) continue;  // the caller's
     const bool body_section = name == "pliant.body" || StartsWith(name, "pliant.body.");
     const bool mesh_section = name == "pliant.mesh" || StartsWith(name, "pliant.mesh.");
@@ -384,7 +391,7 @@ void ReadPliantSections(const IniFile& ini, ScenarioKind kind, Scenario* scenari
                                      "pliant.sim)"
                                    : "pliant.grid, pliant.material.NAME, pliant.box.NAME, pliant.cylinder.NAME, "
                                      "pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, pliant.mesh, "
-                                     "pliant.mesh.NODE, pliant.sim, pliant.region.NAME)"),
+                                     "pliant.mesh.NODE, pliant.sim, pliant.region.NAME, pliant.probe)"),
                         ini.name(), s->line());
     }
   }

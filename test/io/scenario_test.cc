@@ -338,7 +338,7 @@ TEST(ScenarioBadInput, UnknownSectionsAndKeys) {
   EXPECT_EQ(ParseError(With("[pliant.body]", "[pliant.sphere.ball]\nradius = 1\n[pliant.body]")),
             "s.cfg:19: unknown section [pliant.sphere.ball] (known: pliant.grid, pliant.material.NAME, "
             "pliant.box.NAME, pliant.cylinder.NAME, pliant.body, pliant.body.box.NAME, pliant.body.cylinder.NAME, "
-            "pliant.mesh, pliant.mesh.NODE, pliant.sim, pliant.region.NAME)");
+            "pliant.mesh, pliant.mesh.NODE, pliant.sim, pliant.region.NAME, pliant.probe)");
   EXPECT_EQ(ParseError(std::string(kBase) + "[benchmark]\nrun_count = 5\n"), "s.cfg:24: unknown section [benchmark]");
   EXPECT_EQ(ParseError(With("size = 0.02 0.2 0.1", "size = 0.02 0.2 0.1\ncolour = red")),
             "s.cfg:18: unknown key 'colour' in [pliant.box.wall]");

@@ -22,6 +22,7 @@
 #include <pliant/grid/voxel_grid.h>
 #include <pliant/io/ini_file.h>
 #include <pliant/io/scenario_simulation.h>
+#include <pliant/learning/probe_task.h>
 #include <pliant/model/rigid_body_space.h>
 #include <pliant/model/triangle_mesh.h>
 
@@ -138,6 +139,8 @@ struct Scenario {
   std::optional<ScenarioSimulation> simulation;     ///< `[pliant.sim]`, if present.
   /// `[pliant.region.NAME]` in file order, which is bit order (at most 64; inside the grid).
   std::vector<ScenarioRegion> regions;
+  /// `[pliant.probe]`, the probe-insertion task's parameters (io::ReadProbeTaskSection), if present.
+  std::optional<learning::ProbeTaskParams> probe;
 };
 
 /// The meshes of a scenario, loaded (scenario_meshes.cc).

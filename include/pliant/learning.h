@@ -1,0 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Umbrella header of the `learning` layer: sensitivities learned from demonstrations (thesis
+/// ch. 4, ISRR 2015), OMPL-free.
+#pragma once
+
+// The probe-insertion task (§2.1).
+#include <pliant/learning/probe_task.h>

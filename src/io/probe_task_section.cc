@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/// @file
+/// Reader of `[pliant.probe]` (probe_task_section.h).
+#include <pliant/io/probe_task_section.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pliant::io {
+namespace {
+
+constexpr const char* kPlanePrefix = "plane.";
+
+Eigen::Vector3d Vector(const IniEntry& e) {
+  const std::vector<double> v = e.AsDoubles(3);
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+double Positive(const IniSection& s, const char* key, double fallback) {
+  const IniEntry* e = s.Find(key);
+  if (e == nullptr) return fallback;
+  const double v = e->AsDouble();
+  if (!(v > 0.0)) e->Fail("must be > 0");
+  return v;
+}
+
+}  // namespace
+
+learning::ProbeTaskParams ReadProbeTaskSection(const IniSection& s) {
+  s.MarkConsumed();
+  learning::ProbeTaskParams p;
+  p.probe_length = Positive(s, "length", p.probe_length);
+  p.probe_radius = Positive(s, "radius", p.probe_radius);
+  p.point_spacing = Positive(s, "spacing", p.point_spacing);
+  if (const IniEntry* e = s.Find("mount_center")) p.mount_center = Vector(*e);
+  p.mount_radius = Positive(s, "mount_radius", p.mount_radius);
+  if (const IniEntry* e = s.Find("bounds_min")) p.position_bounds.min() = Vector(*e);
+  if (const IniEntry* e = s.Find("bounds_max")) p.position_bounds.max() = Vector(*e);
+  if (const IniEntry* e = s.Find("target")) p.target = Vector(*e);
+  p.target_tolerance = Positive(s, "tolerance", p.target_tolerance);
+  if (const IniEntry* e = s.Find("max_goal_attempts")) {
+    p.max_goal_attempts = e->AsInt();
+    if (p.max_goal_attempts < 1) e->Fail("must be >= 1");
+  }
+  // plane.NAME = px py pz nx ny nz, in file order.
+  for (const IniEntry& e : s.entries()) {
+    if (e.key.rfind(kPlanePrefix, 0) != 0) continue;
+    e.MarkConsumed();
+    if (e.key.size() == std::string(kPlanePrefix).size()) e.Fail("needs a name: plane.NAME");
+    const std::vector<double> v = e.AsDoubles(6);
+    learning::CollisionPlane plane;
+    plane.point = Eigen::Vector3d(v[0], v[1], v[2]);
+    plane.normal = Eigen::Vector3d(v[3], v[4], v[5]);
+    if (!(plane.normal.norm() > 1e-12)) e.Fail("normal (the last three numbers) must be non-zero");
+    p.collision_planes.push_back(plane);
+  }
+  s.CheckAllConsumed();
+  try {
+    p.Validate();
+  } catch (const std::invalid_argument& error) {
+    s.Fail(error.what());
+  }
+  return p;
+}
+
+}  // namespace pliant::io
