@@ -11,6 +11,7 @@
 #include <pliant/io/grid_file.h>
 #include <pliant/io/ini_file.h>
 #include <pliant/io/mesh_loader.h>
+#include <pliant/io/probe_task_section.h>
 #include <pliant/io/robot_loader.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>

@@ -155,7 +155,7 @@ TEST(ScenarioFiles, ProbeSectionBadValuesAreConfigErrorsWithFileAndLine) {
   EXPECT_NE(ParseError(Replace(text, "plane.table = 0 0 0  0 0 1", "plane.table = 0 0 1")).find("expected 6 numbers"),
             std::string::npos);
   // Values fine one by one but not together: the section's line and Validate's field name.
-  const int section_line = LineOf(text, "[pliant.probe]");
+  const int section_line = LineOf(text, "\n[pliant.probe]") + 1;  // the header, not a comment
   const std::string bounds = ParseError(Replace(text, "bounds_max = 0.12 0.12 0.12", "bounds_max = 0.12 0.12 -0.5"));
   EXPECT_EQ(bounds.rfind("p.cfg:" + std::to_string(section_line) + ":", 0), 0u) << bounds;
   EXPECT_NE(bounds.find("position_bounds"), std::string::npos) << bounds;
