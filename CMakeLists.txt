@@ -85,7 +85,9 @@ add_library(pliant_core
   src/planning/deformation_astar.cc
   src/sim/contact_simulator.cc
   src/sim/convex_region_grid.cc
-  src/sim/surface_normal_grid.cc)
+  src/sim/surface_normal_grid.cc
+  # learning: per-time-step trajectory features (issue 12, demonstrations)
+  src/learning/trajectory_features.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
 target_compile_features(pliant_core PUBLIC cxx_std_17)
