@@ -7,6 +7,7 @@
 #include <pliant/io/benchmark_config.h>
 #include <pliant/io/benchmark_log.h>
 #include <pliant/io/calibration_samples.h>
+#include <pliant/io/demonstration_file.h>  // issue 12
 #include <pliant/io/file_error.h>
 #include <pliant/io/grid_file.h>
 #include <pliant/io/ini_file.h>

@@ -4,6 +4,7 @@ add_library(pliant_io
   benchmark_log.cc
   calibration_samples.cc
   csv_table.cc
+  demonstration_file.cc  # issue 12: demonstrations as files
   velocity_samples.cc
   ini_file.cc
   input_file.cc
