@@ -41,6 +41,8 @@ set(pliant_umbrella_target_deform pliant::pliant)
 set(pliant_umbrella_target_model pliant::pliant)
 set(pliant_umbrella_target_planning pliant::pliant)
 set(pliant_umbrella_target_sim pliant::pliant)
+list(APPEND pliant_umbrella_layers learning)  # issue 12
+set(pliant_umbrella_target_learning pliant::pliant)
 if(PLIANT_WITH_OMPL)
   list(APPEND pliant_umbrella_layers collision io ompl_bridge app)
   set(pliant_umbrella_target_collision pliant::collision)

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
 /// Umbrella header of the `learning` layer: sensitivities learned from demonstrations (thesis
-/// ch. 4, ISRR 2015), OMPL-free.
+/// ch. 4, ISRR 2015, issue 12), OMPL-free.
 #pragma once
 
 // The probe-insertion task (§2.1).
 #include <pliant/learning/probe_task.h>
+// Demonstrations and their features (§2.2).
+#include <pliant/learning/demonstration.h>
+#include <pliant/learning/trajectory_features.h>

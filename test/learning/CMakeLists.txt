@@ -4,3 +4,4 @@ pliant_add_test(learning_probe_task_test probe_task_test.cc)
 if(PLIANT_WITH_OMPL)  # needs pliant::io
   pliant_add_test(learning_probe_insertion_scenario_test probe_insertion_scenario_test.cc LIBS pliant::io)
 endif()
+pliant_add_test(learning_trajectory_features_test trajectory_features_test.cc)  # demonstrations' features
