@@ -83,12 +83,11 @@ add_library(pliant_core
   src/model/kinematic_tree.cc
   src/model/voxelize.cc
   src/planning/deformation_astar.cc
-  # learning: the probe-insertion task (issue 12)
-  src/learning/probe_task.cc
   src/sim/contact_simulator.cc
   src/sim/convex_region_grid.cc
   src/sim/surface_normal_grid.cc
-  # learning: per-time-step trajectory features (issue 12, demonstrations)
+  # learning: the probe-insertion task and per-time-step trajectory features (issue 12)
+  src/learning/probe_task.cc
   src/learning/trajectory_features.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)

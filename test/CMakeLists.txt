@@ -32,16 +32,13 @@ endif()
 
 # Umbrella headers: each compiles alone (one generated file per umbrella, compiled with the tests
 # against its layer's target), and each includes every public header of its folder (a ctest).
-set(pliant_umbrella_layers core grid deform model planning sim)
-list(APPEND pliant_umbrella_layers learning)  # issue 12
-set(pliant_umbrella_target_learning pliant::pliant)
+set(pliant_umbrella_layers core grid deform model planning sim learning)
 set(pliant_umbrella_target_core pliant::pliant)
 set(pliant_umbrella_target_grid pliant::pliant)
 set(pliant_umbrella_target_deform pliant::pliant)
 set(pliant_umbrella_target_model pliant::pliant)
 set(pliant_umbrella_target_planning pliant::pliant)
 set(pliant_umbrella_target_sim pliant::pliant)
-list(APPEND pliant_umbrella_layers learning)  # issue 12
 set(pliant_umbrella_target_learning pliant::pliant)
 if(PLIANT_WITH_OMPL)
   list(APPEND pliant_umbrella_layers collision io ompl_bridge app)
