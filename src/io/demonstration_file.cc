@@ -32,12 +32,6 @@ constexpr const char* kMagic = "pliant-demonstration";
   throw ConfigError(out.str(), ConfigLocation{name, line, "", key, value});
 }
 
-std::string Trim(const std::string& s) {
-  const std::size_t a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t") + 1 - a);
-}
-
 std::vector<std::string> Fields(const std::string& s) {
   std::vector<std::string> out;
   std::istringstream in(s);
@@ -100,11 +94,11 @@ learning::Demonstration ParseDemonstration(const std::string& text, const std::s
                 std::to_string(kDemonstrationFormatVersion) + ")");
       continue;
     }
-    const std::string trimmed = Trim(raw);
+    const std::string trimmed = internal::Trim(raw);
     if (trimmed.empty() || trimmed[0] == '#') continue;
     const std::size_t eq = trimmed.find('=');
     if (eq != std::string::npos) {  // header line
-      const std::string key = Trim(trimmed.substr(0, eq)), value = Trim(trimmed.substr(eq + 1));
+      const std::string key = internal::Trim(trimmed.substr(0, eq)), value = internal::Trim(trimmed.substr(eq + 1));
       if (first_pose_line != 0)
         at.Fail("header line '" + key + " = ...' after the poses (they start on line " +
                     std::to_string(first_pose_line) + ")",
@@ -216,8 +210,9 @@ learning::Demonstration ReadDemonstration(const std::string& path) {
 void WriteDemonstration(const std::string& path, const learning::Demonstration& demo) {
   learning::Validate(demo);
   for (const std::string* s : {&demo.task_name, &demo.notes})
-    PLIANT_THROW_UNLESS(Trim(*s) == *s, "WriteDemonstration: '"
-                                            << *s << "' has leading or trailing blanks, which the reader would drop");
+    PLIANT_THROW_UNLESS(
+        internal::Trim(*s) == *s,
+        "WriteDemonstration: '" << *s << "' has leading or trailing blanks, which the reader would drop");
   std::ostringstream out;
   out.imbue(std::locale::classic());
   out << std::setprecision(17);

@@ -16,23 +16,15 @@
 namespace pliant::io {
 namespace {
 
-std::string Trim(const std::string& s) {
-  const char* ws = " \t\r\f\v";
-  const std::size_t b = s.find_first_not_of(ws);
-  if (b == std::string::npos) return "";
-  const std::size_t e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
-
 bool IsNameChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
-         c == '-';
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '-';
 }
 
 bool IsValidName(const std::string& s) { return !s.empty() && std::all_of(s.begin(), s.end(), IsNameChar); }
 
 // Throws ConfigError "file:line: problem" ("file: problem" for line 0) about `section`, if any.
-[[noreturn]] void Throw(const std::string& file, int line, const std::string& problem, const std::string& section = "") {
+[[noreturn]] void Throw(const std::string& file, int line, const std::string& problem,
+                        const std::string& section = "") {
   std::ostringstream out;
   out << file;
   if (line > 0) out << ':' << line;
@@ -192,8 +184,9 @@ void IniSection::Override(const std::string& key, const std::string& value, cons
   for (IniEntry& e : entries_) {
     if (e.key != key) continue;
     if (found != nullptr)
-      Throw(file_, 0, "override '" + override_text + "': key '" + key + "' is repeated in [" + name_ +
-                          "], so an override would be ambiguous");
+      Throw(file_, 0,
+            "override '" + override_text + "': key '" + key + "' is repeated in [" + name_ +
+                "], so an override would be ambiguous");
     found = &e;
   }
   if (found == nullptr) {
@@ -223,7 +216,8 @@ IniFile IniFile::Load(const std::string& path, const IniParseOptions& options) {
   while (in.read(buffer, sizeof(buffer)) || in.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes)
-      throw FileError(path, "file is larger than " + std::to_string(kMaxFileBytes) + " bytes; not a configuration file?");
+      throw FileError(path,
+                      "file is larger than " + std::to_string(kMaxFileBytes) + " bytes; not a configuration file?");
   }
   if (in.bad()) throw FileError(path, "read error");
   return Parse(text, path, options);
@@ -247,18 +241,17 @@ IniFile IniFile::Parse(const std::string& text, const std::string& name, const I
     pos = end + 1;
     if (line_number == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);
     if (raw.find('\0') != std::string::npos) Throw(name, line_number, "NUL byte in line (binary file?)");
-    std::string line = Trim(raw);
+    std::string line = internal::Trim(raw);
     if (line.empty()) continue;
     any_content = true;
     if (line[0] == '#' || line[0] == ';') continue;
     const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line = Trim(line.substr(0, hash));
+    if (hash != std::string::npos) line = internal::Trim(line.substr(0, hash));
     if (line[0] == '[') {
       if (line.back() != ']') Throw(name, line_number, "malformed section header '" + line + "' (missing ']')");
-      const std::string section = Trim(line.substr(1, line.size() - 2));
+      const std::string section = internal::Trim(line.substr(1, line.size() - 2));
       if (!IsValidName(section))
-        Throw(name, line_number,
-              "malformed section name '[" + section + "]' (use letters, digits, '_', '.', '-')");
+        Throw(name, line_number, "malformed section name '[" + section + "]' (use letters, digits, '_', '.', '-')");
       IniSection* existing = ini.MutableSection(section);
       if (existing != nullptr) {
         if (!allows_repeats(section))
@@ -276,8 +269,8 @@ IniFile IniFile::Parse(const std::string& text, const std::string& name, const I
       Throw(name, line_number, "malformed line '" + line + "' (expected 'key = value' or '[section]')");
     IniEntry entry;
     entry.file = name;
-    entry.key = Trim(line.substr(0, eq));
-    entry.value = Trim(line.substr(eq + 1));
+    entry.key = internal::Trim(line.substr(0, eq));
+    entry.value = internal::Trim(line.substr(eq + 1));
     entry.line = line_number;
     if (!IsValidName(entry.key))
       Throw(name, line_number, "malformed key '" + entry.key + "' (use letters, digits, '_', '.', '-')");
@@ -332,9 +325,9 @@ void IniFile::ApplyOverrides(const std::vector<std::string>& overrides) {
     const std::size_t eq = colon == std::string::npos ? std::string::npos : spec.find('=', colon + 1);
     if (colon == std::string::npos || eq == std::string::npos)
       Throw(name_, 0, what + ": expected SECTION:KEY=VALUE, e.g. problem:start.x=0.1");
-    const std::string section = Trim(spec.substr(0, colon));
-    const std::string key = Trim(spec.substr(colon + 1, eq - colon - 1));
-    const std::string value = Trim(spec.substr(eq + 1));
+    const std::string section = internal::Trim(spec.substr(0, colon));
+    const std::string key = internal::Trim(spec.substr(colon + 1, eq - colon - 1));
+    const std::string value = internal::Trim(spec.substr(eq + 1));
     if (!IsValidName(section)) Throw(name_, 0, what + ": malformed section name '" + section + "'");
     if (!IsValidName(key)) Throw(name_, 0, what + ": malformed key '" + key + "'");
     IniSection* s = MutableSection(section);

@@ -15,4 +15,14 @@ namespace pliant::io::internal {
 /// "not a regular file".
 std::optional<std::string> NotARegularFile(const std::string& path);
 
+/// `s` without leading and trailing blanks (space, tab, CR, FF, VT): the INI reader's and the
+/// demonstration reader's one rule.
+inline std::string Trim(const std::string& s) {
+  const char* ws = " \t\r\f\v";
+  const std::size_t b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return "";
+  const std::size_t e = s.find_last_not_of(ws);
+  return s.substr(b, e - b + 1);
+}
+
 }  // namespace pliant::io::internal

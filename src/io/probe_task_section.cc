@@ -7,38 +7,27 @@
 #include <string>
 #include <vector>
 
+#include "scenario_internal.h"
+
 namespace pliant::io {
 namespace {
 
 constexpr const char* kPlanePrefix = "plane.";
-
-Eigen::Vector3d Vector(const IniEntry& e) {
-  const std::vector<double> v = e.AsDoubles(3);
-  return Eigen::Vector3d(v[0], v[1], v[2]);
-}
-
-double Positive(const IniSection& s, const char* key, double fallback) {
-  const IniEntry* e = s.Find(key);
-  if (e == nullptr) return fallback;
-  const double v = e->AsDouble();
-  if (!(v > 0.0)) e->Fail("must be > 0");
-  return v;
-}
 
 }  // namespace
 
 learning::ProbeTaskParams ReadProbeTaskSection(const IniSection& s) {
   s.MarkConsumed();
   learning::ProbeTaskParams p;
-  p.probe_length = Positive(s, "length", p.probe_length);
-  p.probe_radius = Positive(s, "radius", p.probe_radius);
-  p.point_spacing = Positive(s, "spacing", p.point_spacing);
-  if (const IniEntry* e = s.Find("mount_center")) p.mount_center = Vector(*e);
-  p.mount_radius = Positive(s, "mount_radius", p.mount_radius);
-  if (const IniEntry* e = s.Find("bounds_min")) p.position_bounds.min() = Vector(*e);
-  if (const IniEntry* e = s.Find("bounds_max")) p.position_bounds.max() = Vector(*e);
-  if (const IniEntry* e = s.Find("target")) p.target = Vector(*e);
-  p.target_tolerance = Positive(s, "tolerance", p.target_tolerance);
+  p.probe_length = internal::PositiveOr(s, "length", p.probe_length);
+  p.probe_radius = internal::PositiveOr(s, "radius", p.probe_radius);
+  p.point_spacing = internal::PositiveOr(s, "spacing", p.point_spacing);
+  if (const IniEntry* e = s.Find("mount_center")) p.mount_center = internal::AsVector3d(*e);
+  p.mount_radius = internal::PositiveOr(s, "mount_radius", p.mount_radius);
+  if (const IniEntry* e = s.Find("bounds_min")) p.position_bounds.min() = internal::AsVector3d(*e);
+  if (const IniEntry* e = s.Find("bounds_max")) p.position_bounds.max() = internal::AsVector3d(*e);
+  if (const IniEntry* e = s.Find("target")) p.target = internal::AsVector3d(*e);
+  p.target_tolerance = internal::PositiveOr(s, "tolerance", p.target_tolerance);
   if (const IniEntry* e = s.Find("max_goal_attempts")) {
     p.max_goal_attempts = e->AsInt();
     if (p.max_goal_attempts < 1) e->Fail("must be >= 1");

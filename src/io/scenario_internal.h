@@ -29,6 +29,15 @@ inline Eigen::Vector3d AsVector3d(const IniEntry& entry) {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
+/// The value of an optional key that must be > 0, or `fallback` without it. @throws ConfigError.
+inline double PositiveOr(const IniSection& section, const char* key, double fallback) {
+  const IniEntry* e = section.Find(key);
+  if (e == nullptr) return fallback;
+  const double v = e->AsDouble();
+  if (!(v > 0.0)) e->Fail("must be > 0");
+  return v;
+}
+
 /// R = Rz(yaw) · Ry(pitch) · Rx(roll) for rpy = (roll, pitch, yaw), radians.
 inline Eigen::Matrix3d RollPitchYaw(const Eigen::Vector3d& rpy) {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *

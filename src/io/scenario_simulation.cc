@@ -11,6 +11,8 @@
 
 #include <pliant/io/velocity_samples.h>
 
+#include "scenario_internal.h"
+
 namespace pliant::io {
 namespace {
 
@@ -43,14 +45,6 @@ Eigen::VectorXd PerAxis(const IniEntry& e, int axes, Ok&& ok, const char* rule) 
   return v;
 }
 
-double Positive(const IniSection& s, const char* key, double fallback) {
-  const IniEntry* e = s.Find(key);
-  if (e == nullptr) return fallback;
-  const double v = e->AsDouble();
-  if (!(v > 0.0)) e->Fail("must be > 0");
-  return v;
-}
-
 }  // namespace
 
 ScenarioSimulation ReadScenarioSimulation(const IniSection& s, int num_velocities, double threshold,
@@ -68,8 +62,8 @@ ScenarioSimulation ReadScenarioSimulation(const IniSection& s, int num_velocitie
   p.controller.kd = Eigen::VectorXd::Zero(n);
   if (const IniEntry* e = s.Find("ki")) p.controller.ki = PerAxis(*e, n, non_negative, "ki must be >= 0");
   if (const IniEntry* e = s.Find("kd")) p.controller.kd = PerAxis(*e, n, non_negative, "kd must be >= 0");
-  p.controller_frequency = Positive(s, "controller_frequency", p.controller_frequency);
-  p.duration = Positive(s, "duration", p.duration);
+  p.controller_frequency = internal::PositiveOr(s, "controller_frequency", p.controller_frequency);
+  p.duration = internal::PositiveOr(s, "duration", p.duration);
   if (const IniEntry* e = s.Find("micro_step_cells")) {
     p.micro_step_cells = e->AsDouble();
     if (!(p.micro_step_cells > 0.0 && p.micro_step_cells <= 1.0)) e->Fail("must be in (0, 1]");
