@@ -4,6 +4,7 @@
 #include <pliant/io/calibration_samples.h>
 
 #include "csv_table.h"
+#include "input_file.h"
 
 namespace pliant::io {
 
@@ -27,7 +28,7 @@ std::vector<deform::CalibrationSample> ParseCalibrationSamples(const std::string
 }
 
 std::vector<deform::CalibrationSample> ReadCalibrationSamples(const std::string& path) {
-  return ParseCalibrationSamples(internal::ReadCsvFile(path, "the calibration samples file"), path);
+  return ParseCalibrationSamples(internal::ReadTextFile(path, "the calibration samples file"), path);
 }
 
 }  // namespace pliant::io

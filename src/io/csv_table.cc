@@ -93,7 +93,8 @@ void ReadCsvTable(const std::string& text, const std::string& name, const std::v
       for (std::size_t i = 0; i < r.fields_.size(); ++i) {
         const CsvRow::Field& f = r.fields_[i];
         if (std::find(known.begin(), known.end(), f.text) == known.end())
-          FailAt(name, line_number, f.column, "unknown column '" + f.text + "' in the header (known: " + Join(known) + ")");
+          FailAt(name, line_number, f.column,
+                 "unknown column '" + f.text + "' in the header (known: " + Join(known) + ")");
         if (!column_of.emplace(f.text, i).second)
           FailAt(name, line_number, f.column, "column '" + f.text + "' appears twice in the header");
       }
@@ -113,19 +114,6 @@ void ReadCsvTable(const std::string& text, const std::string& name, const std::v
   }
   if (!have_header) FailAt(name, line_number, 1, "no header line (expected e.g. '" + example + "')");
   if (rows == 0) FailAt(name, line_number, 1, "no samples after the header");
-}
-
-std::string ReadCsvFile(const std::string& path, const std::string& what) {
-  if (const std::optional<std::string> why = NotARegularFile(path)) {
-    if (*why == "a directory") throw FileError(path, "cannot read " + what + ": it is a directory");
-    throw FileError(path, "cannot open " + what + ": " + *why);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open " + what + " for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(path, "error while reading " + what);
-  return text.str();
 }
 
 }  // namespace pliant::io::internal

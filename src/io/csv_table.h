@@ -57,8 +57,4 @@ void ReadCsvTable(const std::string& text, const std::string& name, const std::v
                   const std::vector<std::string>& required, const std::string& example,
                   const std::function<void(const CsvRow&)>& row);
 
-/// The whole file as text. @throws FileError naming `what` ("the calibration samples file")
-/// for a missing, non-regular or unreadable file.
-std::string ReadCsvFile(const std::string& path, const std::string& what);
-
 }  // namespace pliant::io::internal

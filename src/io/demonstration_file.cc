@@ -195,16 +195,7 @@ learning::Demonstration ParseDemonstration(const std::string& text, const std::s
 }
 
 learning::Demonstration ReadDemonstration(const std::string& path) {
-  if (const std::optional<std::string> why = internal::NotARegularFile(path)) {
-    if (*why == "a directory") throw FileError(path, "cannot read the demonstration file: it is a directory");
-    throw FileError(path, "cannot open the demonstration file: " + *why);
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path, "cannot open the demonstration file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(path, "error while reading the demonstration file");
-  return ParseDemonstration(text.str(), path);
+  return ParseDemonstration(internal::ReadTextFile(path, "the demonstration file"), path);
 }
 
 void WriteDemonstration(const std::string& path, const learning::Demonstration& demo) {

@@ -5,7 +5,11 @@
 
 #include <cerrno>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <system_error>
+
+#include <pliant/io/file_error.h>
 
 namespace fs = std::filesystem;
 
@@ -22,6 +26,19 @@ std::optional<std::string> NotARegularFile(const std::string& path) {
   }
   if (fs::is_directory(status)) return "a directory";
   return "not a regular file";
+}
+
+std::string ReadTextFile(const std::string& path, const std::string& what) {
+  if (const std::optional<std::string> why = NotARegularFile(path)) {
+    if (*why == "a directory") throw FileError(path, "cannot read " + what + ": it is a directory");
+    throw FileError(path, "cannot open " + what + ": " + *why);
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw FileError(path, "cannot open " + what + " for reading");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw FileError(path, "error while reading " + what);
+  return text.str();
 }
 
 }  // namespace pliant::io::internal

@@ -15,6 +15,11 @@ namespace pliant::io::internal {
 /// "not a regular file".
 std::optional<std::string> NotARegularFile(const std::string& path);
 
+/// The whole text of a regular file; `what` names it in errors ("the calibration samples
+/// file"). @throws FileError for a path NotARegularFile refuses, an unreadable file or a read
+/// error.
+std::string ReadTextFile(const std::string& path, const std::string& what);
+
 /// `s` without leading and trailing blanks (space, tab, CR, FF, VT): the INI reader's and the
 /// demonstration reader's one rule.
 inline std::string Trim(const std::string& s) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "csv_table.h"
+#include "input_file.h"
 
 namespace pliant::io {
 
@@ -24,7 +25,7 @@ VelocitySamplesByAxis ParseVelocitySamples(const std::string& text, const std::s
 }
 
 VelocitySamplesByAxis ReadVelocitySamples(const std::string& path) {
-  return ParseVelocitySamples(internal::ReadCsvFile(path, "the velocity samples file"), path);
+  return ParseVelocitySamples(internal::ReadTextFile(path, "the velocity samples file"), path);
 }
 
 }  // namespace pliant::io
