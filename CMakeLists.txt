@@ -32,8 +32,8 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 find_package(Threads REQUIRED)
 
-# pliant::pliant — the header-mostly layers core .. learning (Eigen only): their headers plus
-# pliant::core, the compiled non-template code (src/deform/CMakeLists.txt).
+# pliant::pliant — the header-mostly layers core .. learning (Eigen; NLopt privately): their headers
+# plus pliant::core and pliant::learning, the compiled non-template code (below).
 add_library(pliant INTERFACE)
 add_library(pliant::pliant ALIAS pliant)
 target_compile_features(pliant INTERFACE cxx_std_17)
@@ -85,10 +85,9 @@ add_library(pliant_core
   src/planning/deformation_astar.cc
   src/sim/contact_simulator.cc
   src/sim/convex_region_grid.cc
-  src/sim/surface_normal_grid.cc
-  # learning: the probe-insertion task and per-time-step trajectory features (issue 12)
-  src/learning/probe_task.cc
-  src/learning/trajectory_features.cc)
+  src/sim/surface_normal_grid.cc)
+# The learning layer's compiled code (probe task, trajectory features, PIIRL) is pliant::learning,
+# src/learning/CMakeLists.txt: it alone needs NLopt.
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)
 target_compile_features(pliant_core PUBLIC cxx_std_17)
@@ -98,6 +97,10 @@ target_link_libraries(pliant_core PUBLIC Eigen3::Eigen Threads::Threads)
 pliant_set_warnings(pliant_core)
 target_link_libraries(pliant INTERFACE pliant_core)
 list(APPEND PLIANT_EXPORTED_TARGETS pliant_core)
+
+add_subdirectory(src/learning)  # pliant::learning — learning sensitivities (NLopt, PRIVATE)
+target_link_libraries(pliant INTERFACE pliant_learning)
+list(APPEND PLIANT_EXPORTED_TARGETS pliant_learning)
 
 if(PLIANT_WITH_OMPL)
   include(PliantFindOmpl)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
+  libeigen3-dev libnlopt-dev libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev
   liburdfdom-dev liburdfdom-headers-dev libassimp-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-program-options-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev libcli11-dev nlohmann-json3-dev

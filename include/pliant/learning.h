@@ -9,3 +9,6 @@
 // Demonstrations and their features (§2.2).
 #include <pliant/learning/demonstration.h>
 #include <pliant/learning/trajectory_features.h>
+// Learning the weights (sensitivities) from them: PIIRL and its bootstrap (§2.3).
+#include <pliant/learning/piirl.h>
+#include <pliant/learning/piirl_bootstrap.h>

@@ -25,6 +25,7 @@ endfunction()
 pliant_add_benchmark(cost_kernel_benchmark cost_kernel_benchmark.cc)
 pliant_add_benchmark(fcl_comparison_benchmark fcl_comparison_benchmark.cc LIBS fcl octomap)
 pliant_add_benchmark(sdf_build_benchmark sdf_build_benchmark.cc)
+pliant_add_benchmark(piirl_benchmark piirl_benchmark.cc)  # PIIRL's learning time per update
 
 # Against Bullet soft bodies (docs/benchmarks.md). Bullet is optional and used by this target
 # only, never by the library; it also needs pliant::ompl for the planned path.
