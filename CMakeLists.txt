@@ -71,6 +71,7 @@ add_library(pliant_core
   src/deform/clearance_field.cc
   src/deform/deformation_cost_model.cc
   src/deform/material_shape.cc
+  src/deform/object_sensitivities.cc
   src/deform/object_surfaces.cc
   src/deform/path_cost.cc
   src/deform/point_body.cc

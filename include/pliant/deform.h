@@ -7,6 +7,7 @@
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/deform/deformation_voxel.h>
 #include <pliant/deform/material_shape.h>
+#include <pliant/deform/object_sensitivities.h>
 #include <pliant/deform/object_surfaces.h>
 #include <pliant/deform/out_of_bounds_policy.h>
 #include <pliant/deform/pair_cost.h>

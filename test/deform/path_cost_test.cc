@@ -341,3 +341,75 @@ TEST(PathCostTest, BodiesOfOneStateShareTheSweptCells) {
 
 }  // namespace
 }  // namespace pliant::deform
+
+namespace pliant::deform {
+namespace {
+
+// CountSweptObjects returns EvaluatePathCost's kSweptOnce cost and feasibility on random paths,
+// and for a rigid body (every charge pays its cell's S exactly) the cost is Σ over charges of S.
+TEST(CountSweptObjects, AgreesWithTheSweptOnceCostOnRandomPaths) {
+  const test::TestScene scene = test::CubeWall(true);  // rigid cube, rigid wall
+  // Give the wall's hole A a soft lining (object 2) so that some paths pay.
+  auto env = std::make_shared<Grid>(*scene.environment);
+  const GridIndex dims = env->geometry().dims();
+  for (int i = 0; i < dims.x(); ++i)
+    for (int j = 0; j < dims.y(); ++j)
+      for (int k = 0; k < dims.z(); ++k) {
+        const GridIndex cell(i, j, k);
+        const double z = env->geometry().CellCenter(cell).z();
+        if (!env->at(cell).is_material() && z > 0.2 && z < 0.28) env->mutable_at(cell) = DeformationVoxel{0.5f, 0.75f, 2};
+      }
+  const DeformationCostModel model(env, scene.body);
+  core::Rng rng(29);
+  int paying = 0, infeasible = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const Eigen::Isometry3d a = test::RandomPose(&rng, Eigen::Vector3d(0.08, 0.08, 0.1), Eigen::Vector3d(0.4, 0.4, 0.38));
+    const Eigen::Isometry3d b = test::RandomPose(&rng, Eigen::Vector3d(0.08, 0.08, 0.1), Eigen::Vector3d(0.4, 0.4, 0.38));
+    const std::vector<Eigen::Isometry3d> path = StraightPath(a, b, 40);
+    for (bool first : {true, false}) {
+      const PathCost swept = EvaluatePathCost(model, path, PathCostVariant::kSweptOnce, first);
+      const SweptObjectCounts counts = CountSweptObjects(model, path, first);
+      ASSERT_EQ(counts.feasible, swept.feasible);
+      EXPECT_EQ(counts.cost, swept.cost);
+      ASSERT_EQ(counts.object_ids.size(), counts.counts.size());
+      EXPECT_TRUE(std::is_sorted(counts.object_ids.begin(), counts.object_ids.end()));
+      double by_charges = 0.0;
+      for (std::size_t k = 0; k < counts.object_ids.size(); ++k) {
+        EXPECT_EQ(counts.object_ids[k], 2u) << "only the soft lining can be charged by a rigid body";
+        by_charges += 0.75 * static_cast<double>(counts.counts[k]);
+      }
+      EXPECT_NEAR(counts.cost, by_charges, 1e-9 * (1.0 + by_charges));
+      if (!counts.feasible) {
+        EXPECT_TRUE(counts.object_ids.empty());
+        ++infeasible;
+      }
+      if (counts.cost > 0.0) ++paying;
+    }
+  }
+  EXPECT_GT(paying, 5);
+  EXPECT_GT(infeasible, 5);
+}
+
+TEST(CountSweptObjects, CountsChargesNotVoxels) {
+  // Two points in one cell of one state are two charges; the first state is charged or not.
+  auto body = std::make_shared<PointBody>(std::vector<Eigen::Vector3d>{{0, 0, 0}, {0.3, 0, 0}},
+                                          std::vector<DeformationVoxel>{kRigidBody, kRigidBody});
+  const DeformationCostModel model = Model(SlabEnvironment(kSoftWall), body);
+  const SweptObjectCounts one = CountSweptObjects(model, {At(Eigen::Vector3d(4.2, 1.5, 1.5))});
+  EXPECT_EQ(one.object_ids, std::vector<std::uint32_t>{1});
+  EXPECT_EQ(one.counts, std::vector<std::int64_t>{2});
+  EXPECT_TRUE(CountSweptObjects(model, {At(Eigen::Vector3d(4.2, 1.5, 1.5))}, false).object_ids.empty());
+  // Across the slab (cells 4–6) and back: each cell once, the second pass free.
+  const SweptObjectCounts across = CountSweptObjects(Model(SlabEnvironment(kSoftWall), RowBody({kRigidBody})),
+                                                     [] {
+                                                       std::vector<Eigen::Isometry3d> p = StepsAlongX(1, 8);
+                                                       const std::vector<Eigen::Isometry3d> back = StepsAlongX(8, 1);
+                                                       p.insert(p.end(), back.begin(), back.end());
+                                                       return p;
+                                                     }());
+  EXPECT_EQ(across.counts, std::vector<std::int64_t>{3});
+  EXPECT_THROW(CountSweptObjects({{PlacedBody{nullptr, Eigen::Isometry3d::Identity()}}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pliant::deform

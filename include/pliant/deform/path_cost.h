@@ -14,6 +14,7 @@
 ///   charge_first_state = false: the first state's cells are removed without being charged.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -51,5 +52,32 @@ PathCost EvaluatePathCost(const std::vector<std::vector<PlacedBody>>& states, Pa
 /// Cost of the path through `poses` of one body (EvaluatePathCost above with one body per state).
 PathCost EvaluatePathCost(const DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& poses,
                           PathCostVariant variant, bool charge_first_state = true);
+
+/// What the swept-once cost of a path charges each environment object: the cells of
+/// EvaluatePathCost(…, kSweptOnce, charge_first_state) as charges of body points, by object.
+///
+/// A charge is one body point paying for one cell (the pairs whose cost the kSweptOnce sum
+/// adds: two points of one state in one cell are two charges, a cell removed earlier on the path
+/// is none). For a body whose material points are all rigid (D 0) each charge in a cell of
+/// sensitivity S costs exactly S (Eq. 3.1: D_e/(D_e+0)·S + 0), so the swept-once cost is
+/// Σ over charges of S, linear in the sensitivities: C = Σ_k S_k·n_k when object k's voxels
+/// share one S_k (research notes §2.2). Not to be confused with learning::TrajectoryFeatures,
+/// which counts each swept voxel once, whatever the number of points in it.
+struct SweptObjectCounts {
+  bool feasible = true;                   ///< As PathCost::feasible; the rest is empty/0 when false.
+  double cost = 0.0;                      ///< The kSweptOnce cost (PathCost::cost).
+  std::vector<std::uint32_t> object_ids;  ///< Objects charged at least once, ascending.
+  std::vector<std::int64_t> counts;       ///< Charges per object of object_ids.
+};
+
+/// SweptObjectCounts of the path `states` (the same kernels, cells and rules as
+/// EvaluatePathCost with kSweptOnce, whose cost it also returns).
+/// @throws std::invalid_argument as EvaluatePathCost.
+SweptObjectCounts CountSweptObjects(const std::vector<std::vector<PlacedBody>>& states,
+                                    bool charge_first_state = true);
+
+/// The same for the path through `poses` of one body.
+SweptObjectCounts CountSweptObjects(const DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& poses,
+                                    bool charge_first_state = true);
 
 }  // namespace pliant::deform
