@@ -10,6 +10,7 @@
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
 #include <pliant/ompl_bridge/joint_space.h>
+#include <pliant/ompl_bridge/learned_deformation_objective.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
 #include <pliant/ompl_bridge/objective_kind.h>
 #include <pliant/ompl_bridge/path_report.h>

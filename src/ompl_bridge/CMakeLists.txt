@@ -25,3 +25,6 @@ target_sources(pliant_ompl PRIVATE gradient_trrt_planner.cc)
 
 # Joint space of a kinematic tree (R^n with joint limits, SO(2) for continuous joints).
 target_sources(pliant_ompl PRIVATE joint_space.cc)
+
+# Swept-once objective over a learned sensitivity ensemble (mean, worst case, CVaR).
+target_sources(pliant_ompl PRIVATE learned_deformation_objective.cc)

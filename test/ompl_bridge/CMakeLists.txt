@@ -6,6 +6,7 @@ foreach(name
     deformation_validity_checker_test
     deformation_motion_validator_test
     deformation_objectives_test
+    learned_deformation_objective_test
     motion_cost_cache_test
     planner_registry_test
     stock_planners_test
