@@ -18,8 +18,8 @@ grid::VoxelGrid<DeformationVoxel> WithObjectSensitivities(const grid::VoxelGrid<
                                                           const std::map<std::uint32_t, double>& sensitivities) {
   for (const auto& [id, s] : sensitivities)
     PLIANT_THROW_UNLESS(!std::isnan(s) && s >= 0.0 && (std::isinf(s) || s <= static_cast<double>(FLT_MAX)),
-                        "WithObjectSensitivities: sensitivity of object "
-                            << id << " must be finite and >= 0 (at most " << FLT_MAX << ") or +inf, got " << s);
+                        "WithObjectSensitivities: sensitivity of object " << id << " must be finite and >= 0 (at most "
+                                                                          << FLT_MAX << ") or +inf, got " << s);
   // Look ids up in a flat table: the copy touches every cell, a map lookup per cell would dominate.
   std::vector<std::uint32_t> ids;
   std::vector<float> values;

@@ -27,7 +27,7 @@ namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 const model::RigidBodyCostModel& RigidBodyOf(const StateCostModel& cost) {
   const auto* rigid = dynamic_cast<const model::RigidBodyCostModel*>(&cost.model());
@@ -47,8 +47,8 @@ void CheckEnsemble(const SensitivityEnsemble& e) {
                       "LearnedDeformationObjective: the ensemble is empty (" << e.replicas.rows() << " replicas × "
                                                                              << e.replicas.cols() << " objects)");
   PLIANT_THROW_UNLESS(static_cast<Eigen::Index>(e.object_ids.size()) == e.replicas.cols(),
-                      "LearnedDeformationObjective: " << e.object_ids.size() << " object ids for "
-                                                      << e.replicas.cols() << " ensemble columns");
+                      "LearnedDeformationObjective: " << e.object_ids.size() << " object ids for " << e.replicas.cols()
+                                                      << " ensemble columns");
   PLIANT_THROW_UNLESS(std::set<std::uint32_t>(e.object_ids.begin(), e.object_ids.end()).size() == e.object_ids.size(),
                       "LearnedDeformationObjective: the ensemble's object ids are not distinct");
   for (Eigen::Index b = 0; b < e.replicas.rows(); ++b)
@@ -76,7 +76,7 @@ std::shared_ptr<const deform::DeformationCostModel> CountingModel(const model::R
   }
 }
 
-std::string Describe(const LearnedDeformationObjectiveParams& params, Eigen::Index replicas) {
+std::string DescribeObjective(const LearnedDeformationObjectiveParams& params, Eigen::Index replicas) {
   std::ostringstream d;
   d << "Learned Deformation (p " << params.p << ", " << replicas << " replicas, ";
   switch (params.risk) {
@@ -115,7 +115,7 @@ LearnedDeformationObjective::LearnedDeformationObjective(const ob::SpaceInformat
   counting_ = CountingModel(*rigid_, ensemble_);
   mean_ = ensemble_.replicas.colwise().mean();
   cache_ = std::make_shared<internal::MotionCostCache>(si->getStateSpace());
-  description_ = Describe(params_, ensemble_.replicas.rows());
+  description_ = DescribeObjective(params_, ensemble_.replicas.rows());
 }
 
 LearnedDeformationObjective::LearnedDeformationObjective(const ob::SpaceInformationPtr& si,
@@ -160,7 +160,7 @@ LearnedMotionCharges LearnedDeformationObjective::Charges(const ob::State* s1, c
 
 Eigen::VectorXd LearnedDeformationObjective::ReplicaDeformation(const LearnedMotionCharges& charges) const {
   const Eigen::Index replicas = ensemble_.replicas.rows();
-  if (!charges.feasible) return Eigen::VectorXd::Constant(replicas, kInfinity);
+  if (!charges.feasible) return Eigen::VectorXd::Constant(replicas, kUnbounded);
   Eigen::VectorXd c = Eigen::VectorXd::Constant(replicas, charges.fixed_cost);
   // Only the objects charged: an S of +inf times a count of 0 must add 0, not NaN.
   for (Eigen::Index k = 0; k < charges.counts.size(); ++k)
@@ -169,7 +169,7 @@ Eigen::VectorXd LearnedDeformationObjective::ReplicaDeformation(const LearnedMot
 }
 
 double LearnedDeformationObjective::Risk(const LearnedMotionCharges& charges) const {
-  if (!charges.feasible) return kInfinity;
+  if (!charges.feasible) return kUnbounded;
   switch (params_.risk) {
     case SensitivityRisk::kMean: {
       double c = charges.fixed_cost;
@@ -182,14 +182,13 @@ double LearnedDeformationObjective::Risk(const LearnedMotionCharges& charges) co
     case SensitivityRisk::kCvar: {
       Eigen::VectorXd c = ReplicaDeformation(charges);
       const auto tail = std::max<Eigen::Index>(
-          1, std::min<Eigen::Index>(c.size(), static_cast<Eigen::Index>(std::ceil(params_.cvar_alpha *
-                                                                                  static_cast<double>(c.size()) -
-                                                                              1e-9))));
+          1, std::min<Eigen::Index>(c.size(), static_cast<Eigen::Index>(std::ceil(
+                                                  params_.cvar_alpha * static_cast<double>(c.size()) - 1e-9))));
       std::nth_element(c.data(), c.data() + (c.size() - tail), c.data() + c.size());
       return c.tail(tail).mean();
     }
   }
-  return kInfinity;
+  return kUnbounded;
 }
 
 ob::Cost LearnedDeformationObjective::stateCost(const ob::State* s) const {
@@ -209,8 +208,7 @@ Eigen::VectorXd LearnedDeformationObjective::ReplicaMotionCosts(const ob::State*
   const Eigen::VectorXd c = ReplicaDeformation(Charges(s1, s2));
   const double length = (1.0 - params_.p) * si_->distance(s1, s2);
   Eigen::VectorXd out(c.size());
-  for (Eigen::Index b = 0; b < c.size(); ++b)
-    out[b] = std::isinf(c[b]) ? kInfinity : length + params_.p * c[b];
+  for (Eigen::Index b = 0; b < c.size(); ++b) out[b] = std::isinf(c[b]) ? kUnbounded : length + params_.p * c[b];
   return out;
 }
 

@@ -91,3 +91,9 @@ endif()
 add_executable(puncture_benchmark puncture_benchmark.cc)
 target_link_libraries(puncture_benchmark PRIVATE pliant::pliant)
 pliant_set_warnings(puncture_benchmark)
+
+# LearnedDeformationObjective vs the weighted swept-once objective, per motion (docs/benchmarks.md).
+if(PLIANT_WITH_OMPL)
+  pliant_add_plain_benchmark(learned_objective_benchmark learned_objective_benchmark.cc
+                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()

@@ -9,13 +9,17 @@
 // clearance vs cost, size errors, and thread safety. Objectives: on random motions each of the
 // three objectives is finite iff every MotionSampler sub-state is feasible, and equals its
 // formula evaluated state by state on the model; stateCost is infinite iff the state is
-// infeasible; the weighted heuristic is a lower bound.
+// infeasible; the weighted heuristic is a lower bound. For the rigid bodies with rigid points
+// (the objective takes no other model), LearnedDeformationObjective's worst case over the
+// grid's sensitivities and twice them is the swept-once objective with the deformation doubled.
 #include <pliant/model/cost_model.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
+#include <optional>
 #include <memory>
 #include <random>
 #include <string>
@@ -36,6 +40,7 @@
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/deformation_validity_checker.h>
+#include <pliant/ompl_bridge/learned_deformation_objective.h>
 #include <pliant/app/robot_problem.h>
 
 #include "pliant_test/test_data.h"
@@ -109,6 +114,33 @@ ModelCase ArmCase(bool exact) {
   c.cost = std::make_shared<StateCostModel>(problem->checked());
   c.keep_alive.push_back(problem);
   return c;
+}
+
+/// For a rigid body whose material points are all rigid, in a grid where each object's material
+/// has one sensitivity: the point-estimate ensemble of the grid's own sensitivities, under which
+/// LearnedDeformationObjective must equal the swept-once weighted objective. Else nullopt (the
+/// objective refuses other cost models).
+std::optional<SensitivityEnsemble> GridEnsemble(const model::CostModel& m) {
+  const auto* rigid = dynamic_cast<const model::RigidBodyCostModel*>(&m);
+  if (rigid == nullptr) return std::nullopt;
+  const deform::PointBody& body = rigid->model().body();
+  for (int i = 0; i < body.size(); ++i)
+    if (body.material(i).is_material() && !body.material(i).is_rigid()) return std::nullopt;
+  std::map<std::uint32_t, float> s;
+  const auto& env = rigid->model().environment();
+  for (std::int64_t c = 0; c < env.num_cells(); ++c) {
+    if (!env[c].is_material()) continue;
+    const auto it = s.emplace(env[c].object_id, env[c].sensitivity).first;
+    if (it->second != env[c].sensitivity) return std::nullopt;
+  }
+  if (s.empty()) return std::nullopt;
+  SensitivityEnsemble e;
+  e.replicas.resize(1, static_cast<Eigen::Index>(s.size()));
+  for (const auto& [id, value] : s) {
+    e.replicas(0, static_cast<Eigen::Index>(e.object_ids.size())) = value;
+    e.object_ids.push_back(id);
+  }
+  return e;
 }
 
 /// The cases by name (names are read at test discovery, so building a case waits for its test).
@@ -331,6 +363,17 @@ TEST_P(CostModelConformance, ObjectivesAreTheirFormulasAndInfiniteExactlyWhenInf
   const WeightedDeformationObjective weighted(si, cost, 0.5, deform::PathCostVariant::kPerState);
   const WeightedDeformationObjective swept(si, cost, 0.5, deform::PathCostVariant::kSweptOnce);
   const WeightedDeformationObjective length_only(si, cost, 0.0);
+  // Rigid bodies only (see GridEnsemble); a worst case over the grid's S and twice it.
+  std::optional<LearnedDeformationObjective> learned;
+  const std::optional<SensitivityEnsemble> ensemble = GridEnsemble(cost.model());
+  if (ensemble) {
+    SensitivityEnsemble two = *ensemble;
+    two.replicas.resize(2, ensemble->replicas.cols());
+    two.replicas << ensemble->replicas, 2.0 * ensemble->replicas;
+    LearnedDeformationObjectiveParams params;
+    params.risk = SensitivityRisk::kWorstCase;
+    learned.emplace(si, cost, two, params);
+  }
   const MotionSampler& sampler = integral.sampler();
   ob::ScopedState<> a(si), b(si);
   int finite = 0, infinite = 0;
@@ -340,6 +383,9 @@ TEST_P(CostModelConformance, ObjectivesAreTheirFormulasAndInfiniteExactlyWhenInf
     const bool a_ok = cost.Evaluate(a.get()).feasible;
     EXPECT_EQ(std::isinf(work.stateCost(a.get()).value()), !a_ok);
     EXPECT_EQ(std::isinf(weighted.stateCost(a.get()).value()), !a_ok);
+    if (learned) {
+      EXPECT_EQ(std::isinf(learned->stateCost(a.get()).value()), !a_ok);
+    }
     if (!a_ok) continue;  // motions start in the tree: at a feasible state
     std::vector<double> c;
     for (const Eigen::VectorXd& q : sampler.Configurations(a.get(), b.get())) c.push_back(cost.model().StateCostOrInfinity(q));
@@ -363,6 +409,10 @@ TEST_P(CostModelConformance, ObjectivesAreTheirFormulasAndInfiniteExactlyWhenInf
       EXPECT_LE(swept_cost, 0.5 * d + 0.5 * per_state + tol * (1.0 + per_state));  // each cell at most once
       EXPECT_LE(weighted.motionCostHeuristic(a.get(), b.get()).value(), swept_cost + 1e-12);
       EXPECT_DOUBLE_EQ(length_only.motionCost(a.get(), b.get()).value(), d);
+      if (learned) {  // the worst replica is the one at twice the grid's S: length + 2·p·D
+        const double twice = 0.5 * d + 2.0 * (swept_cost - 0.5 * d);
+        EXPECT_NEAR(learned->motionCost(a.get(), b.get()).value(), twice, tol * (1.0 + twice));
+      }
       // The validator sees the same sub-states: it accepts exactly the motions that cost finitely.
       EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
     } else {
@@ -371,10 +421,14 @@ TEST_P(CostModelConformance, ObjectivesAreTheirFormulasAndInfiniteExactlyWhenInf
       EXPECT_TRUE(std::isinf(work.motionCost(a.get(), b.get()).value()));
       EXPECT_TRUE(std::isinf(weighted.motionCost(a.get(), b.get()).value()));
       EXPECT_TRUE(std::isinf(swept.motionCost(a.get(), b.get()).value()));
+      if (learned) {
+        EXPECT_TRUE(std::isinf(learned->motionCost(a.get(), b.get()).value()));
+      }
       EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
     }
   }
-  std::printf("[conformance] %s: %d finite and %d infinite motions\n", case_.name.c_str(), finite, infinite);
+  std::printf("[conformance] %s: %d finite and %d infinite motions%s\n", case_.name.c_str(), finite, infinite,
+              learned ? " (with the learned objective)" : "");
   EXPECT_GT(finite, 0);
 }
 

@@ -89,7 +89,8 @@ class LearnedObjectiveTest : public ::testing::Test {
     return s;
   }
 
-  std::unique_ptr<LearnedDeformationObjective> Make(SensitivityEnsemble e, const LearnedDeformationObjectiveParams& params) {
+  std::unique_ptr<LearnedDeformationObjective> Make(SensitivityEnsemble e,
+                                                    const LearnedDeformationObjectiveParams& params) {
     return std::make_unique<LearnedDeformationObjective>(p_->si, p_->model, *p_->map, std::move(e), params);
   }
 
@@ -114,7 +115,8 @@ TEST_F(LearnedObjectiveTest, GridSensitivitiesGiveTheWeightedSweptOnceObjective)
   const WeightedDeformationObjective weighted(p_->si, p_->model, *p_->map, 0.4, deform::PathCostVariant::kSweptOnce);
   const auto both = Make(Ensemble({kA, kB}, Eigen::RowVector2d(1.0, 2.0)), Params(0.4));
   // Only A in the ensemble: B's cost is the fixed part c_0, at the grid's S.
-  const auto only_a = Make(Ensemble({kA}, Eigen::MatrixXd::Constant(1, 1, 1.0)), Params(0.4, SensitivityRisk::kWorstCase));
+  const auto only_a =
+      Make(Ensemble({kA}, Eigen::MatrixXd::Constant(1, 1, 1.0)), Params(0.4, SensitivityRisk::kWorstCase));
   int deforming = 0, infinite = 0;
   ForRandomMotions(300, [&](const ob::State* a, const ob::State* b) {
     const double expected = weighted.motionCost(a, b).value();
@@ -260,9 +262,8 @@ TEST(LearnedObjectivePlanning, WorstCaseGoesAroundTheUncertainObjectThatTheMeanC
   double charges[2];
   for (const SensitivityRisk risk : {SensitivityRisk::kMean, SensitivityRisk::kWorstCase}) {
     ompl::RNG::setSeed(5);
-    auto objective = std::make_shared<LearnedDeformationObjective>(problem->si, problem->model, *problem->map,
-                                                                   SensitivityEnsemble{{kA, kB}, replicas},
-                                                                   Params(0.5, risk));
+    auto objective = std::make_shared<LearnedDeformationObjective>(
+        problem->si, problem->model, *problem->map, SensitivityEnsemble{{kA, kB}, replicas}, Params(0.5, risk));
     auto planner = std::make_shared<og::RRTstar>(problem->si);
     planner->setRange(0.3);
     const testing::Outcome out =
@@ -302,7 +303,8 @@ TEST_F(LearnedObjectiveTest, RejectsBadInputs) {
   // A soft probe: Eq. 3.1 is then not S_e per charge.
   std::vector<Eigen::Vector3d> points{Eigen::Vector3d::Zero()};
   auto soft = std::make_shared<const deform::DeformationCostModel>(
-      std::make_shared<grid::VoxelGrid<DeformationVoxel>>(p_->model->environment()), std::make_shared<deform::PointBody>(points, std::vector<DeformationVoxel>{{0.5f, 1.0f, 0u}}));
+      std::make_shared<grid::VoxelGrid<DeformationVoxel>>(p_->model->environment()),
+      std::make_shared<deform::PointBody>(points, std::vector<DeformationVoxel>{{0.5f, 1.0f, 0u}}));
   EXPECT_THROW(LearnedDeformationObjective(p_->si, soft, *p_->map, Ensemble({kA}, Eigen::MatrixXd::Ones(1, 1))),
                std::invalid_argument);
 }

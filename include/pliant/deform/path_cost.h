@@ -73,8 +73,7 @@ struct SweptObjectCounts {
 /// SweptObjectCounts of the path `states` (the same kernels, cells and rules as
 /// EvaluatePathCost with kSweptOnce, whose cost it also returns).
 /// @throws std::invalid_argument as EvaluatePathCost.
-SweptObjectCounts CountSweptObjects(const std::vector<std::vector<PlacedBody>>& states,
-                                    bool charge_first_state = true);
+SweptObjectCounts CountSweptObjects(const std::vector<std::vector<PlacedBody>>& states, bool charge_first_state = true);
 
 /// The same for the path through `poses` of one body.
 SweptObjectCounts CountSweptObjects(const DeformationCostModel& model, const std::vector<Eigen::Isometry3d>& poses,

@@ -30,8 +30,8 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ompl/base/OptimizationObjective.h>
+#include <Eigen/Core>
 
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
@@ -65,10 +65,10 @@ enum class SensitivityRisk {
 
 /// Options of LearnedDeformationObjective.
 struct LearnedDeformationObjectiveParams {
-  double p = 0.5;                                ///< Pareto weight in [0, 1].
+  double p = 0.5;                                 ///< Pareto weight in [0, 1].
   SensitivityRisk risk = SensitivityRisk::kMean;  ///< Risk measure over the replicas.
-  double cvar_alpha = 0.1;                       ///< Tail fraction of kCvar, in (0, 1].
-  double resolution = 0.0;                       ///< MotionSampler step (metres), 0 = grid resolution.
+  double cvar_alpha = 0.1;                        ///< Tail fraction of kCvar, in (0, 1].
+  double resolution = 0.0;                        ///< MotionSampler step (metres), 0 = grid resolution.
 };
 
 /// A motion's charges in the ensemble's objects (see the file comment).
