@@ -86,8 +86,12 @@ add_library(pliant_core
   src/sim/contact_simulator.cc
   src/sim/convex_region_grid.cc
   src/sim/surface_normal_grid.cc
-  # learning: the probe-insertion task and per-time-step trajectory features (issue 12)
+  # learning: the probe-insertion task and per-time-step trajectory features (issue 12); samples
+  # around demonstrations, the active-learning task generator and pair selection
+  src/learning/demonstration_sampler.cc
+  src/learning/pair_selection.cc
   src/learning/probe_task.cc
+  src/learning/task_generator.cc
   src/learning/trajectory_features.cc)
 add_library(pliant::core ALIAS pliant_core)
 set_target_properties(pliant_core PROPERTIES EXPORT_NAME core OUTPUT_NAME pliant_core)

@@ -9,3 +9,8 @@
 // Demonstrations and their features (§2.2).
 #include <pliant/learning/demonstration.h>
 #include <pliant/learning/trajectory_features.h>
+// Active learning (§2.3–2.4): samples around a demonstration, the task generator, the pair rule.
+#include <pliant/learning/demonstration_sampler.h>
+#include <pliant/learning/object_pair.h>
+#include <pliant/learning/pair_selection.h>
+#include <pliant/learning/task_generator.h>

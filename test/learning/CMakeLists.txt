@@ -5,3 +5,10 @@ if(PLIANT_WITH_OMPL)  # needs pliant::io
   pliant_add_test(learning_probe_insertion_scenario_test probe_insertion_scenario_test.cc LIBS pliant::io)
 endif()
 pliant_add_test(learning_trajectory_features_test trajectory_features_test.cc)  # demonstrations' features
+# Active learning (§2.3–2.4): samples around demonstrations, the task generator, the pair rule.
+pliant_add_test(learning_demonstration_sampler_test demonstration_sampler_test.cc)
+pliant_add_test(learning_task_generator_test task_generator_test.cc)
+if(PLIANT_WITH_OMPL)  # needs pliant::io
+  pliant_add_test(learning_task_generator_scenario_test task_generator_scenario_test.cc LIBS pliant::io)
+endif()
+pliant_add_test(learning_pair_selection_test pair_selection_test.cc)
