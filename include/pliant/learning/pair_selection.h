@@ -36,8 +36,8 @@ const char* ToString(SpreadMeasure measure);
 
 /// Options of the active rule.
 struct PairSelectionParams {
-  /// Stop when every served pair's spread is below this (finite, > 0). Default log(1.1)/2: a
-  /// ±2σ band of width log 1.1 about the estimate, i.e. the ratio known to 10 % at ~95 %.
+  /// Stop when every served pair's spread is below this (finite, > 0). Default log(1.1)/2:
+  /// then 2σ < log 1.1, so the ratio's ~95 % band exp(±2σ) lies within ±10 % of the estimate.
   double tolerance = std::log(1.1) / 2.0;
   /// Spread measure.
   SpreadMeasure measure = SpreadMeasure::kStandardDeviation;
