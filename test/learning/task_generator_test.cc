@@ -4,6 +4,7 @@
 // objects, an impossible clearance, determinism and bad input.
 #include <pliant/learning/task_generator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>

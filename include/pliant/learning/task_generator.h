@@ -96,7 +96,7 @@ struct DemonstrationTask {
 /// kNoTargetPoints).
 struct TaskGenerationResult {
   TaskGenerationStatus status = TaskGenerationStatus::kOk;  ///< Outcome.
-  DemonstrationTask task;                                   ///< The task (see above); no default.
+  DemonstrationTask task;                                   ///< The task (see above).
   int num_edge_points = 0;                                  ///< Minimum Voronoi points found.
   int target_checks = 0;                                    ///< Candidate targets drawn.
 };
