@@ -62,7 +62,7 @@ void CheckKnown(const std::map<std::uint32_t, Eigen::Index>& column, const Objec
 PairUncertainty Uncertainty(const Eigen::MatrixXd& replicas, const std::map<std::uint32_t, Eigen::Index>& column,
                             const ObjectPair& pair, const std::map<ObjectPair, int>& counts, SpreadMeasure measure) {
   const Eigen::VectorXd a = replicas.col(column.at(pair.first())), b = replicas.col(column.at(pair.second()));
-  PairUncertainty u{pair, LogRatioSpread(a, b, measure), 0, 0};
+  PairUncertainty u{pair, MeasureLogRatioSpread(a, b, measure), 0, 0};
   const auto found = counts.find(pair);
   u.num_demonstrations = found == counts.end() ? 0 : found->second;
   for (Eigen::Index r = 0; r < a.size(); ++r) u.num_undetermined += (a[r] == 0.0 && b[r] == 0.0) ? 1 : 0;
@@ -94,13 +94,13 @@ void PairSelectionParams::Validate() const {
                       "PairSelectionParams: tolerance must be finite and > 0, got " << tolerance);
 }
 
-double LogRatioSpread(const Eigen::VectorXd& a, const Eigen::VectorXd& b, SpreadMeasure measure) {
+double MeasureLogRatioSpread(const Eigen::VectorXd& a, const Eigen::VectorXd& b, SpreadMeasure measure) {
   PLIANT_THROW_UNLESS(a.size() == b.size(),
-                      "LogRatioSpread: replica vectors differ in size, " << a.size() << " and " << b.size());
-  PLIANT_THROW_UNLESS(a.size() >= 2, "LogRatioSpread: needs at least 2 replicas, got " << a.size());
+                      "MeasureLogRatioSpread: replica vectors differ in size, " << a.size() << " and " << b.size());
+  PLIANT_THROW_UNLESS(a.size() >= 2, "MeasureLogRatioSpread: needs at least 2 replicas, got " << a.size());
   Eigen::MatrixXd both(a.size(), 2);
   both << a, b;
-  CheckReplicaEntries(both, "LogRatioSpread");
+  CheckReplicaEntries(both, "MeasureLogRatioSpread");
   std::vector<double> ratios;
   int undetermined = 0;
   for (Eigen::Index r = 0; r < a.size(); ++r) {

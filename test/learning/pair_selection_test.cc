@@ -47,15 +47,15 @@ GTEST_TEST(PairSelection, SpreadIsTheStandardDeviationOfTheLogRatio) {
   const Eigen::VectorXd b = (Eigen::VectorXd(5) << 3.0, 2.5, 4.0, 3.3, 2.9).finished();
   std::vector<double> log_ratio;
   for (int i = 0; i < 5; ++i) log_ratio.push_back(std::log(a[i] / b[i]));
-  EXPECT_NEAR(LogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), SampleSd(log_ratio), 1e-12);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), SampleSd(log_ratio), 1e-12);
   // Symmetric in the pair and invariant to a common scale of a replica (PIIRL's scale freedom).
-  EXPECT_NEAR(LogRatioSpread(b, a, SpreadMeasure::kStandardDeviation), SampleSd(log_ratio), 1e-12);
+  EXPECT_NEAR(MeasureLogRatioSpread(b, a, SpreadMeasure::kStandardDeviation), SampleSd(log_ratio), 1e-12);
   const Eigen::VectorXd scale = (Eigen::VectorXd(5) << 2.0, 0.1, 7.0, 1.0, 3.0).finished();
-  EXPECT_NEAR(LogRatioSpread(a.cwiseProduct(scale), b.cwiseProduct(scale), SpreadMeasure::kStandardDeviation),
+  EXPECT_NEAR(MeasureLogRatioSpread(a.cwiseProduct(scale), b.cwiseProduct(scale), SpreadMeasure::kStandardDeviation),
               SampleSd(log_ratio), 1e-12);
   // Identical ratios: no spread (up to the rounding of log).
-  EXPECT_NEAR(LogRatioSpread(a, 3.0 * a, SpreadMeasure::kStandardDeviation), 0.0, 1e-15);
-  EXPECT_NEAR(LogRatioSpread(a, 3.0 * a, SpreadMeasure::kCentralInterval), 0.0, 1e-15);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, 3.0 * a, SpreadMeasure::kStandardDeviation), 0.0, 1e-15);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, 3.0 * a, SpreadMeasure::kCentralInterval), 0.0, 1e-15);
 }
 
 GTEST_TEST(PairSelection, CentralIntervalIsSigmaForANormalAndRobustToOutliers) {
@@ -73,26 +73,26 @@ GTEST_TEST(PairSelection, CentralIntervalIsSigmaForANormalAndRobustToOutliers) {
     }
     a[i] = std::exp(sigma * 0.5 * (lo + hi));
   }
-  EXPECT_NEAR(LogRatioSpread(a, b, SpreadMeasure::kCentralInterval), sigma, 0.01 * sigma);
-  EXPECT_NEAR(LogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), sigma, 0.01 * sigma);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, b, SpreadMeasure::kCentralInterval), sigma, 0.01 * sigma);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), sigma, 0.01 * sigma);
   // 5 % of replicas with S_a = 0 (log ratio −inf): the sd is gone, the interval hardly moves.
   for (int i = 0; i < n / 20; ++i) a[i * 20] = 0.0;
-  EXPECT_EQ(LogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), kInf);
-  EXPECT_NEAR(LogRatioSpread(a, b, SpreadMeasure::kCentralInterval), sigma, 0.1 * sigma);
+  EXPECT_EQ(MeasureLogRatioSpread(a, b, SpreadMeasure::kStandardDeviation), kInf);
+  EXPECT_NEAR(MeasureLogRatioSpread(a, b, SpreadMeasure::kCentralInterval), sigma, 0.1 * sigma);
 }
 
 GTEST_TEST(PairSelection, ZerosAreInfiniteRatiosAndBothZeroIsUndetermined) {
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(4);
   Eigen::VectorXd a = ones;
   a[2] = 0.0;  // one replica says "object a is free": log ratio −inf
-  EXPECT_EQ(LogRatioSpread(a, ones, SpreadMeasure::kStandardDeviation), kInf);
-  EXPECT_EQ(LogRatioSpread(ones, a, SpreadMeasure::kStandardDeviation), kInf);
+  EXPECT_EQ(MeasureLogRatioSpread(a, ones, SpreadMeasure::kStandardDeviation), kInf);
+  EXPECT_EQ(MeasureLogRatioSpread(ones, a, SpreadMeasure::kStandardDeviation), kInf);
   // With one of four at −inf, the central interval's lower end (rank ⌈0.159·4⌉ = 1) is −inf.
-  EXPECT_EQ(LogRatioSpread(a, ones, SpreadMeasure::kCentralInterval), kInf);
+  EXPECT_EQ(MeasureLogRatioSpread(a, ones, SpreadMeasure::kCentralInterval), kInf);
   // Every replica says both are free: undetermined, never "known".
   const Eigen::VectorXd zeros = Eigen::VectorXd::Zero(4);
-  EXPECT_EQ(LogRatioSpread(zeros, zeros, SpreadMeasure::kStandardDeviation), kInf);
-  EXPECT_EQ(LogRatioSpread(zeros, zeros, SpreadMeasure::kCentralInterval), kInf);
+  EXPECT_EQ(MeasureLogRatioSpread(zeros, zeros, SpreadMeasure::kStandardDeviation), kInf);
+  EXPECT_EQ(MeasureLogRatioSpread(zeros, zeros, SpreadMeasure::kCentralInterval), kInf);
   // ComputePairUncertainty counts the undetermined replicas.
   Eigen::MatrixXd r(4, 3);
   r << 0, 0, 1,  //
@@ -114,8 +114,8 @@ GTEST_TEST(PairSelection, ChoosesTheWidestServedPairAndStopsWhenAllAreNarrow) {
   const Eigen::MatrixXd r = Replicas(8, 0.3, 0.05);
   const auto all = ComputePairUncertainty(r, kIds, {});
   ASSERT_EQ(all.size(), 3u);
-  const double sd12 = LogRatioSpread(r.col(0), r.col(1), SpreadMeasure::kStandardDeviation);
-  const double sd23 = LogRatioSpread(r.col(1), r.col(2), SpreadMeasure::kStandardDeviation);
+  const double sd12 = MeasureLogRatioSpread(r.col(0), r.col(1), SpreadMeasure::kStandardDeviation);
+  const double sd23 = MeasureLogRatioSpread(r.col(1), r.col(2), SpreadMeasure::kStandardDeviation);
   EXPECT_NEAR(all[0].spread, sd12, 1e-15);
   EXPECT_LT(all[1].spread, all[0].spread);
   EXPECT_GT(sd12, sd23);  // the alternating signs make the 2/3 spread 0.25, below 0.3
@@ -203,7 +203,7 @@ GTEST_TEST(PairSelection, BadInputThrowsNamingIt) {
   params.tolerance = std::nan("");
   PLIANT_EXPECT_INVALID_ARGUMENT(ComputePairUncertainty(r, kIds, {}, params), "tolerance");
   PLIANT_EXPECT_INVALID_ARGUMENT(
-      LogRatioSpread(Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(4), SpreadMeasure::kStandardDeviation),
+      MeasureLogRatioSpread(Eigen::VectorXd::Ones(3), Eigen::VectorXd::Ones(4), SpreadMeasure::kStandardDeviation),
       "differ in size");
   core::Rng rng(1);
   PLIANT_EXPECT_INVALID_ARGUMENT(SelectRandomPair({}, rng), "served_pairs is empty");

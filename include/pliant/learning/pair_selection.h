@@ -62,7 +62,7 @@ struct PairUncertainty {
 /// of its ends is.
 /// @throws std::invalid_argument for sizes that differ, fewer than 2 replicas, or an entry that
 ///         is negative, NaN or infinite.
-double LogRatioSpread(const Eigen::VectorXd& a, const Eigen::VectorXd& b, SpreadMeasure measure);
+double MeasureLogRatioSpread(const Eigen::VectorXd& a, const Eigen::VectorXd& b, SpreadMeasure measure);
 
 /// PairUncertainty of every unordered pair of `object_ids`, sorted by pair.
 /// @param replicas B × K bootstrap replicas of the sensitivities (B ≥ 2), column k for
