@@ -12,3 +12,8 @@
 // Learning the weights (sensitivities) from them: PIIRL and its bootstrap (§2.3).
 #include <pliant/learning/piirl.h>
 #include <pliant/learning/piirl_bootstrap.h>
+// Active learning (§2.3–2.4): samples around a demonstration, the task generator, the pair rule.
+#include <pliant/learning/demonstration_sampler.h>
+#include <pliant/learning/object_pair.h>
+#include <pliant/learning/pair_selection.h>
+#include <pliant/learning/task_generator.h>
