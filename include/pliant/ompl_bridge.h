@@ -15,6 +15,12 @@
 #include <pliant/ompl_bridge/path_report.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 #include <pliant/ompl_bridge/planning_query.h>
+#include <pliant/ompl_bridge/probe_goal_region.h>
+#include <pliant/ompl_bridge/probe_insertion_planner.h>
+#include <pliant/ompl_bridge/probe_model.h>
+#include <pliant/ompl_bridge/puncture_motion_validator.h>
+#include <pliant/ompl_bridge/puncture_validity_checker.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
 #include <pliant/ompl_bridge/state_cost_model.h>
 #include <pliant/ompl_bridge/state_map.h>
+#include <pliant/ompl_bridge/surface_store.h>

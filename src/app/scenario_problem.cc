@@ -5,11 +5,15 @@
 
 #include <sstream>
 
+#include <ompl/base/ScopedState.h>
+
+#include <pliant/app/probe_problem.h>
 #include <pliant/collision/mesh_collision_checker.h>
 #include <pliant/core/error.h>
 #include <pliant/io/scenario_assets.h>
 #include <pliant/model/rigid_body_cost_model.h>
 #include <pliant/ompl_bridge/planning_query.h>
+#include <pliant/ompl_bridge/puncture_validity_checker.h>
 
 namespace og = ompl::geometric;
 
@@ -96,10 +100,19 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
   result.setup = ompl_bridge::MakeSimpleSetup(query, options);
   if (problem.objective_threshold)  // OMPL.app's objective.threshold: planners may stop once it is met
     result.setup->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(*problem.objective_threshold));
+  if (scenario.probe) InstallProbeTask(*scenario.probe, scenario.source, options.check_start_and_goal, &result);
   return result;
 }
 
 std::string DeformationProblem::ExplainInvalid(const Eigen::VectorXd& q) const {
+  const auto* checker = setup ? dynamic_cast<const ompl_bridge::PunctureValidityChecker*>(
+                                    setup->getSpaceInformation()->getStateValidityChecker().get())
+                              : nullptr;  // null while MakeSimpleSetup checks the start
+  if (checker != nullptr) {
+    ompl::base::ScopedState<> state(setup->getSpaceInformation());
+    map.FromConfiguration(q, state.get());
+    if (std::optional<std::string> why = checker->InvalidReason(state.get())) return *why;
+  }
   if (hybrid && hybrid->Collides(q)) return "is in collision: " + hybrid->DescribeCollision(q);
   return "is infeasible: " + DescribeInfeasibleBody(*model, map.pose_map().ToPose(q));
 }

@@ -11,6 +11,7 @@
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
+#include <pliant/ompl_bridge/puncture_motion_validator.h>
 
 #include "cli_support.h"
 #include "commands.h"
@@ -78,6 +79,18 @@ int RunPlan(const PlanOptions& options, const std::string& argv0) {
   if (validator) {
     result["valid_motions"] = validator->getValidMotionCount();
     result["invalid_motions"] = validator->getInvalidMotionCount();
+  }
+  // A probe scenario ([pliant.probe]): the path re-checked from scratch for puncture (path
+  // dependence: what the motion validator accepted along a tree need not hold along the path).
+  if (const auto* puncture = dynamic_cast<const ompl_bridge::PunctureMotionValidator*>(
+          setup.getSpaceInformation()->getMotionValidator().get())) {
+    result["valid_motions"] = puncture->getValidMotionCount();
+    result["invalid_motions"] = puncture->getInvalidMotionCount();
+    if (run.solved) {
+      const ompl_bridge::PathCheckResult recheck = puncture->CheckPath(setup.getSolutionPath());
+      result["puncture_free"] = recheck.valid;
+      if (!recheck.valid) result["recheck_failure"] = recheck.reason;
+    }
   }
   if (!options.out_dir.empty()) {
     WriteOutputs(problem, setup, run, PlanTitle(scenario.problem.name, run), options.out_dir);

@@ -25,3 +25,13 @@ target_sources(pliant_ompl PRIVATE gradient_trrt_planner.cc)
 
 # Joint space of a kinematic tree (R^n with joint limits, SO(2) for continuous joints).
 target_sources(pliant_ompl PRIVATE joint_space.cc)
+
+# Probe insertion (thesis ch. 4): goal region, puncture validity, path-dependent motion
+# validation with a store of carved surfaces, and the wrapping planner.
+target_sources(pliant_ompl PRIVATE
+  probe_goal_region.cc
+  probe_insertion_planner.cc
+  probe_model.cc
+  puncture_motion_validator.cc
+  puncture_validity_checker.cc
+  surface_store.cc)

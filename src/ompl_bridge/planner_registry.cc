@@ -52,6 +52,7 @@
 #include <pliant/core/number_parser.h>
 #include <pliant/ompl_bridge/deformation_astar_planner.h>
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
+#include <pliant/ompl_bridge/probe_insertion_planner.h>
 
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
@@ -191,6 +192,7 @@ PlannerRegistry PlannerRegistry::Default() {
   r.Register("aps", Make<CheckedAnytimePathShortening>());  // OMPL.app's benchmark configs use it
   r.Register("deformationastar", &DeformationAStarPlanner::Allocate);
   r.Register("gradienttrrt", &GradientTrrtPlanner::Allocate);
+  r.Register("probeinsertion", &ProbeInsertionPlanner::Allocate);
   return r;
 }
 

@@ -30,3 +30,14 @@ pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS plia
 
 # The simulator as OMPL's control seam (reads the peg_in_hole scenario through pliant::io).
 pliant_add_test(ompl_bridge_contact_state_propagator_test contact_state_propagator_test.cc LIBS pliant::app)
+
+# Probe insertion (thesis ch. 4): goal region, puncture validity and path-dependent motion
+# validation on a synthetic slab-and-block scene; the planner also on probe_insertion.cfg.
+foreach(name
+    probe_goal_region_test
+    puncture_validity_checker_test
+    puncture_motion_validator_test
+    surface_store_test)
+  pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
+endforeach()
+pliant_add_test(ompl_bridge_probe_insertion_planner_test probe_insertion_planner_test.cc LIBS pliant::app)

@@ -19,6 +19,7 @@
 #include <pliant/collision/hybrid_cost_model.h>
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/io/scenario.h>
+#include <pliant/learning/probe_task.h>
 #include <pliant/ompl_bridge/objective_kind.h>
 #include <pliant/ompl_bridge/path_report.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
@@ -53,13 +54,17 @@ struct DeformationProblem {
   /// Set iff the hybrid cost model is the validity checker's (RigidCheck::kExact with meshes);
   /// `model` then holds the deformable parts only.
   std::shared_ptr<const collision::HybridCostModel> hybrid;
+  /// Set iff the scenario has `[pliant.probe]`: the problem then plans the probe-insertion task
+  /// (app::InstallProbeTask: puncture checks and a goal region instead of the goal pose).
+  std::shared_ptr<const learning::ProbeTask> probe;
 
   /// The cost model the validity checker uses: `hybrid` if set, else `model` as a rigid body.
   ompl_bridge::StateCostModel checked() const;
   /// The objective's cost model: `model` as a rigid body.
   ompl_bridge::StateCostModel cost() const;
   /// Why the validity checker rejects q, completing "<state> …": "is in collision: <what
-  /// touches what>" or "is infeasible: <its rigid–rigid and out-of-grid points>".
+  /// touches what>" or "is infeasible: <its rigid–rigid and out-of-grid points>"; for a probe
+  /// problem the PunctureValidityChecker's reason (a task constraint, "punctures object 3").
   std::string ExplainInvalid(const Eigen::VectorXd& q) const;
   /// Body poses of configurations (e.g. a PathReport's samples), for drawing and CSV.
   std::vector<Eigen::Isometry3d> Poses(const std::vector<Eigen::VectorXd>& configurations) const;
@@ -67,7 +72,8 @@ struct DeformationProblem {
 
 /// Builds the cost model from the scenario's assets (the grid's out-of-bounds policy applied)
 /// and the OMPL problem around it. `[problem]` OMPL context keys (longest_valid_segment_fraction,
-/// …) are applied to the SpaceInformation.
+/// …) are applied to the SpaceInformation. A scenario with `[pliant.probe]` becomes the
+/// probe-insertion problem (InstallProbeTask); every other scenario is unaffected.
 /// @throws ArgumentError / io::ConfigError / io::FileError for unusable scenarios (start or
 ///         goal outside the volume or infeasible, unknown context keys, bad p, unreadable meshes).
 DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const ProblemOptions& options);

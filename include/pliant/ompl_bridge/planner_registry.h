@@ -24,7 +24,8 @@ class PlannerRegistry final {
   /// The stock OMPL geometric planners: trrt, bitrrt, lbtrrt, rrtstar, informedrrtstar,
   /// sorrtstar, rrtsharp, rrtxstatic, prmstar, prm, lazyprm, lazyprmstar, rrtconnect, rrt,
   /// lazyrrt, est, biest, projest, kpiece, bkpiece, lbkpiece, sbl, stride, pdst, fmt, bfmt,
-  /// bitstar, abitstar, aitstar, sst, spars, spars2, prrt, psbl, cforest.
+  /// bitstar, abitstar, aitstar, sst, spars, spars2, prrt, psbl, cforest; plus aps and pliant's
+  /// deformationastar, gradienttrrt and probeinsertion (ProbeInsertionPlanner).
   static PlannerRegistry Default();
 
   /// Adds `allocator` under `name` (stored lowercase).
