@@ -146,7 +146,16 @@ PathCheckResult PunctureMotionValidator::CheckPath(const std::vector<const ob::S
   if (result.violation == ProbeViolation::kPuncture) {
     reason << DescribePuncture(result.punctured_objects);
   } else {
-    reason << "a sub-state is invalid (" << ToString(result.violation) << ")";
+    // The checker's own words for the first bad sub-state, when it has them.
+    ob::State* bad = si_->allocState();
+    if (states.size() == 1 || result.fraction == 0.0)
+      si_->copyState(bad, states[result.segment]);
+    else
+      si_->getStateSpace()->interpolate(states[result.segment], states[result.segment + 1], result.fraction, bad);
+    const auto* probe = dynamic_cast<const PunctureValidityChecker*>(si_->getStateValidityChecker().get());
+    const std::optional<std::string> why = probe ? probe->InvalidReason(bad) : std::nullopt;
+    si_->freeState(bad);
+    reason << "a sub-state " << why.value_or(std::string("is invalid (") + ToString(result.violation) + ")");
   }
   result.reason = reason.str();
   return result;

@@ -120,6 +120,7 @@ TEST(PunctureMotionValidator, CheckPathFindsTheBadSegmentOfASplicedPath) {
   EXPECT_FALSE(constraint.valid);
   EXPECT_EQ(constraint.segment, 1u);
   EXPECT_EQ(constraint.violation, ProbeViolation::kConstraint);
+  EXPECT_NE(constraint.reason.find("behind collision plane 0"), std::string::npos) << constraint.reason;
   // An invalid first state is segment 0 at fraction 0.
   const PathCheckResult first = v.CheckPath({low.get(), p2.get()});
   EXPECT_FALSE(first.valid);
