@@ -28,3 +28,12 @@ target_sources(pliant_ompl PRIVATE joint_space.cc)
 
 # Swept-once objective over a learned sensitivity ensemble (mean, worst case, CVaR).
 target_sources(pliant_ompl PRIVATE learned_deformation_objective.cc)
+# Probe insertion (thesis ch. 4): goal region, puncture validity, path-dependent motion
+# validation with a store of carved surfaces, and the wrapping planner.
+target_sources(pliant_ompl PRIVATE
+  probe_goal_region.cc
+  probe_insertion_planner.cc
+  probe_model.cc
+  puncture_motion_validator.cc
+  puncture_validity_checker.cc
+  surface_store.cc)
