@@ -17,3 +17,6 @@
 #include <pliant/learning/object_pair.h>
 #include <pliant/learning/pair_selection.h>
 #include <pliant/learning/task_generator.h>
+// The loop (§2.4): demonstrations in, sensitivities out, and the active choice of the next task.
+#include <pliant/learning/sensitivity_learner.h>
+#include <pliant/learning/active_learning.h>

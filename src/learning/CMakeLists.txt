@@ -11,7 +11,9 @@ add_library(pliant_learning
   piirl_bootstrap.cc
   demonstration_sampler.cc
   pair_selection.cc
-  task_generator.cc)
+  task_generator.cc
+  sensitivity_learner.cc
+  active_learning.cc)
 add_library(pliant::learning ALIAS pliant_learning)
 set_target_properties(pliant_learning PROPERTIES EXPORT_NAME learning OUTPUT_NAME pliant_learning)
 target_link_libraries(pliant_learning PUBLIC pliant_core PRIVATE NLopt::nlopt)

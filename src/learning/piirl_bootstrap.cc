@@ -50,30 +50,5 @@ Eigen::VectorXd WeightRatioReplicas(const PiirlBootstrapResult& bootstrap, int a
   return bootstrap.weights.col(a).cwiseQuotient(bootstrap.weights.col(b));
 }
 
-LogRatioSpread WeightLogRatioSpread(const PiirlBootstrapResult& bootstrap, int a, int b) {
-  CheckColumns(bootstrap, a, b, "WeightLogRatioSpread");
-  std::vector<double> logs;
-  for (Eigen::Index r = 0; r < bootstrap.weights.rows(); ++r) {
-    const double w_a = bootstrap.weights(r, a), w_b = bootstrap.weights(r, b);
-    if (w_a > 0.0 && w_b > 0.0) logs.push_back(std::log(w_a / w_b));
-  }
-  LogRatioSpread spread;
-  spread.num_defined = static_cast<int>(logs.size());
-  if (logs.empty()) {
-    spread.mean = std::numeric_limits<double>::quiet_NaN();
-    spread.stddev = std::numeric_limits<double>::infinity();
-    return spread;
-  }
-  for (const double l : logs) spread.mean += l;
-  spread.mean /= static_cast<double>(logs.size());
-  if (logs.size() < 2) {
-    spread.stddev = std::numeric_limits<double>::infinity();
-    return spread;
-  }
-  double sum_sq = 0.0;
-  for (const double l : logs) sum_sq += (l - spread.mean) * (l - spread.mean);
-  spread.stddev = std::sqrt(sum_sq / (static_cast<double>(logs.size()) - 1.0));
-  return spread;
-}
 
 }  // namespace pliant::learning

@@ -210,6 +210,11 @@ bool ProbeInsertionPlanner::Recheck(const og::PathGeometric& path, std::size_t* 
 }
 
 void ProbeInsertionPlanner::Shortcut(og::PathGeometric* path, const ob::PlannerTerminationCondition& ptc) {
+  // With an objective, a shortcut must not raise the path's cost: straight is not cheaper when
+  // the straight segment cuts through stiffer material than the detour did.
+  const ob::OptimizationObjectivePtr objective =
+      pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
+  ob::Cost cost = objective ? path->cost(objective) : ob::Cost(0.0);
   int failures = 0;
   for (int attempt = 0; attempt < params_.shortcut_iterations && failures < params_.shortcut_failures && !ptc;
        ++attempt) {
@@ -221,8 +226,10 @@ void ProbeInsertionPlanner::Shortcut(og::PathGeometric* path, const ob::PlannerT
     og::PathGeometric candidate(si_);
     for (int s = 0; s <= i; ++s) candidate.append(path->getState(s));
     for (int s = k; s < n; ++s) candidate.append(path->getState(s));
-    if (Recheck(candidate)) {
+    const ob::Cost candidate_cost = objective ? candidate.cost(objective) : ob::Cost(0.0);
+    if ((!objective || !objective->isCostBetterThan(cost, candidate_cost)) && Recheck(candidate)) {
       *path = candidate;
+      cost = candidate_cost;
       ++shortcuts_;
       failures = 0;
     } else {

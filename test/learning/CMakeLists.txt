@@ -13,3 +13,4 @@ if(PLIANT_WITH_OMPL)  # needs pliant::io
   pliant_add_test(learning_task_generator_scenario_test task_generator_scenario_test.cc LIBS pliant::io)
 endif()
 pliant_add_test(learning_pair_selection_test pair_selection_test.cc)
+pliant_add_test(learning_active_learning_test active_learning_test.cc)  # the learner and the active loop

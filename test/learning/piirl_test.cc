@@ -3,6 +3,7 @@
 // recovery of known weights on synthetic linear problems, the L1 term on an irrelevant feature,
 // standardisation invariance, the bootstrap, and every class of bad input.
 #include <pliant/learning/piirl.h>
+#include <pliant/learning/pair_selection.h>
 #include <pliant/learning/piirl_bootstrap.h>
 
 #include <cmath>
@@ -299,22 +300,21 @@ GTEST_TEST(PiirlBootstrap, DeterministicForASeedAndShrinksWithMoreDemonstrations
   const PiirlBootstrapResult big = BootstrapPiirl(many, params, 16, 5);
   for (int f = 1; f < 3; ++f) EXPECT_LT(big.stddev(f), a.stddev(f)) << "feature " << f;
   EXPECT_DOUBLE_EQ(big.stddev(0), 0.0);  // the reference is 1 in every replica
-  EXPECT_LT(WeightLogRatioSpread(big, 1, 2).stddev, WeightLogRatioSpread(a, 1, 2).stddev);
+  // The pair rule's spread (pair_selection.h) of the two sensitivities' log ratio shrinks too.
+  const auto spread_of = [](const PiirlBootstrapResult& r) {
+    return MeasureLogRatioSpread(r.weights.col(1), r.weights.col(2), SpreadMeasure::kStandardDeviation);
+  };
+  EXPECT_LT(spread_of(big), spread_of(a));
   const Eigen::VectorXd ratios = WeightRatioReplicas(big, 1, 2);
   ASSERT_EQ(ratios.size(), 16);
   EXPECT_DOUBLE_EQ(ratios(3), big.weights(3, 1) / big.weights(3, 2));
-  const LogRatioSpread spread = WeightLogRatioSpread(big, 1, 2);
-  EXPECT_EQ(spread.num_defined, 16);
-  EXPECT_NEAR(spread.mean, std::log(2.0), 0.1);
+  EXPECT_NEAR(ratios.array().log().mean(), std::log(2.0), 0.1);
 }
 
-GTEST_TEST(PiirlBootstrap, LogRatioOfAZeroWeightIsUndetermined) {
+GTEST_TEST(PiirlBootstrap, RatioOfAZeroWeightIsInfinite) {
   PiirlBootstrapResult r;
   r.weights = Eigen::MatrixXd::Ones(4, 2);
   r.weights.col(1).setZero();
-  const LogRatioSpread spread = WeightLogRatioSpread(r, 0, 1);
-  EXPECT_EQ(spread.num_defined, 0);
-  EXPECT_TRUE(std::isinf(spread.stddev));
   EXPECT_TRUE(std::isinf(WeightRatioReplicas(r, 0, 1)(0)));
 }
 
@@ -373,7 +373,7 @@ GTEST_TEST(Piirl, RejectsBadParamsAndArguments) {
   PiirlBootstrapResult r;
   r.weights = Eigen::MatrixXd::Ones(3, 2);
   PLIANT_EXPECT_INVALID_ARGUMENT(WeightRatioReplicas(r, 2, 0), "feature a = 2");
-  PLIANT_EXPECT_INVALID_ARGUMENT(WeightLogRatioSpread(r, 0, -1), "feature b = -1");
+  PLIANT_EXPECT_INVALID_ARGUMENT(WeightRatioReplicas(r, 0, -1), "feature b = -1");
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ struct PiirlBootstrapResult {
   std::vector<PiirlStatus> status;  ///< Per replica, how its solve ended.
   /// Per replica, how its row was normalised. Rows normalised by ‖w‖₁ (the reference weight was
   /// 0 in that replica) are on another scale than the others, which inflates `stddev`; ratios
-  /// (WeightRatioReplicas, WeightLogRatioSpread) are scale-free and unaffected.
+  /// (WeightRatioReplicas, pair_selection.h's MeasureLogRatioSpread) are scale-free and unaffected.
   std::vector<PiirlNormalization> normalization;
   int num_converged = 0;  ///< Replicas whose solve converged.
 };
@@ -40,17 +40,5 @@ PiirlBootstrapResult BootstrapPiirl(const std::vector<PiirlDemonstration>& demos
 /// @throws std::invalid_argument for a or b not a column of `bootstrap.weights`.
 Eigen::VectorXd WeightRatioReplicas(const PiirlBootstrapResult& bootstrap, int a, int b);
 
-/// Spread of log(w_a / w_b) over the replicas where both weights are > 0.
-struct LogRatioSpread {
-  double mean = 0.0;    ///< Mean of log(w_a / w_b) over the defined replicas (NaN if none).
-  double stddev = 0.0;  ///< Their sample standard deviation; +inf with fewer than 2 defined replicas.
-  int num_defined = 0;  ///< Replicas with w_a > 0 and w_b > 0.
-};
-
-/// The spread of log(w_a / w_b): how well the bootstrap determines the ratio of two weights (the
-/// active-learning rule asks about the pair with the largest stddev; a ratio undefined in most
-/// replicas is undetermined, hence +inf below 2 defined replicas).
-/// @throws std::invalid_argument for a or b not a column of `bootstrap.weights`.
-LogRatioSpread WeightLogRatioSpread(const PiirlBootstrapResult& bootstrap, int a, int b);
 
 }  // namespace pliant::learning

@@ -56,7 +56,9 @@ struct ProbeInsertionPlannerParams {
 ///    not re-check.
 /// 4. Random shortcutting (§2.1): pick a random state index i and an offset j in
 ///    [2, max(2, fraction · states)], drop the states strictly between i and i + j when the whole
-///    new path re-checks (step 3's test); stop after `shortcut_iterations` attempts,
+///    new path re-checks (step 3's test) and, when the problem has an optimization objective,
+///    does not cost more under it (the thesis' shortcut took any valid one, which can trade a
+///    detour for a cut through stiffer material); stop after `shortcut_iterations` attempts,
 ///    `shortcut_failures` consecutive failures, or when ptc fires.
 /// 5. EXACT iff the outer goal is satisfied by the last state, else APPROXIMATE.
 ///
