@@ -20,3 +20,4 @@
 // The loop (§2.4): demonstrations in, sensitivities out, and the active choice of the next task.
 #include <pliant/learning/sensitivity_learner.h>
 #include <pliant/learning/active_learning.h>
+#include <pliant/learning/insertion_demonstrator.h>

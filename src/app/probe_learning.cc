@@ -10,6 +10,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <pliant/core/error.h>
+#include <pliant/deform/object_sensitivities.h>
 #include <pliant/learning/task_generator.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 #include <pliant/ompl_bridge/puncture_motion_validator.h>
@@ -27,18 +28,6 @@ void PlannedDemonstratorParams::Validate() const {
                       "PlannedDemonstratorParams: p must be in [0, 1], got " << p);
 }
 
-std::map<std::uint32_t, double> ObjectSensitivities(const grid::VoxelGrid<deform::DeformationVoxel>& environment) {
-  std::map<std::uint32_t, double> s;
-  for (std::int64_t i = 0; i < environment.num_cells(); ++i) {
-    const deform::DeformationVoxel& v = environment.data()[i];
-    if (!v.is_material() || v.object_id == 0) continue;
-    const auto [it, inserted] = s.emplace(v.object_id, static_cast<double>(v.sensitivity));
-    PLIANT_THROW_UNLESS(inserted || it->second == static_cast<double>(v.sensitivity),
-                        "ObjectSensitivities: object " << v.object_id << " has voxels of sensitivity " << it->second
-                                                       << " and " << v.sensitivity);
-  }
-  return s;
-}
 
 PlannedDemonstrator::PlannedDemonstrator(io::Scenario scenario, PlannedDemonstratorParams params)
     : scenario_(std::move(scenario)), params_(std::move(params)) {
@@ -51,7 +40,7 @@ PlannedDemonstrator::PlannedDemonstrator(io::Scenario scenario, PlannedDemonstra
   ProblemOptions options;
   options.objective = ompl_bridge::ObjectiveKind::kWeighted;
   options.p = params_.p;
-  truth_ = ObjectSensitivities(MakeDeformationProblem(scenario_, options).model->environment());
+  truth_ = deform::ObjectSensitivities(MakeDeformationProblem(scenario_, options).model->environment());
 }
 
 std::optional<learning::Demonstration> PlannedDemonstrator::operator()(

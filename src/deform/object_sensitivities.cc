@@ -53,4 +53,17 @@ grid::VoxelGrid<DeformationVoxel> WithObjectSensitivities(const grid::VoxelGrid<
   return out;
 }
 
+std::map<std::uint32_t, double> ObjectSensitivities(const grid::VoxelGrid<DeformationVoxel>& environment) {
+  std::map<std::uint32_t, double> s;
+  for (std::int64_t i = 0; i < environment.num_cells(); ++i) {
+    const DeformationVoxel& v = environment.data()[i];
+    if (!v.is_material() || v.object_id == 0) continue;
+    const auto [it, inserted] = s.emplace(v.object_id, static_cast<double>(v.sensitivity));
+    PLIANT_THROW_UNLESS(inserted || it->second == static_cast<double>(v.sensitivity),
+                        "ObjectSensitivities: object " << v.object_id << " has voxels of sensitivity " << it->second
+                                                       << " and " << v.sensitivity);
+  }
+  return s;
+}
+
 }  // namespace pliant::deform

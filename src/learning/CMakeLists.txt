@@ -13,7 +13,8 @@ add_library(pliant_learning
   pair_selection.cc
   task_generator.cc
   sensitivity_learner.cc
-  active_learning.cc)
+  active_learning.cc
+  insertion_demonstrator.cc)
 add_library(pliant::learning ALIAS pliant_learning)
 set_target_properties(pliant_learning PROPERTIES EXPORT_NAME learning OUTPUT_NAME pliant_learning)
 target_link_libraries(pliant_learning PUBLIC pliant_core PRIVATE NLopt::nlopt)

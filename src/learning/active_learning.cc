@@ -122,11 +122,8 @@ LearningResult RunActiveLearning(SensitivityLearner& learner, const TaskGenerato
       line << "pair " << pair << ": " << ToString(generated.status) << " after " << generated.target_checks
            << " candidate targets; the pair is not asked about again";
       result.failures.push_back(line.str());
+      // Not a failure to count: the list shrinks, so this ends.
       served.erase(std::remove(served.begin(), served.end(), pair), served.end());
-      if (++consecutive_failures >= params.max_consecutive_failures) {
-        result.stop = LearningStop::kFailures;
-        return result;
-      }
       continue;
     }
     const DemonstrationRequest request{asked, TaskId(asked), generated.task};

@@ -61,6 +61,14 @@ std::vector<double> TentEnvelope(int num_poses) {
   return e;
 }
 
+std::vector<double> RampEnvelope(int num_poses) {
+  PLIANT_THROW_UNLESS(num_poses >= 3, "RampEnvelope: needs at least 3 poses, got " << num_poses);
+  const double half = 0.5 * (num_poses - 1);
+  std::vector<double> e(static_cast<std::size_t>(num_poses));
+  for (int t = 0; t < num_poses; ++t) e[static_cast<std::size_t>(t)] = std::min(1.0, t / half);
+  return e;
+}
+
 std::vector<double> SmoothNoise(int num_poses, double smoothing_steps, core::Rng& rng) {
   PLIANT_THROW_UNLESS(num_poses >= 1, "SmoothNoise: num_poses must be >= 1, got " << num_poses);
   PLIANT_THROW_UNLESS(std::isfinite(smoothing_steps) && smoothing_steps >= 0.0 && smoothing_steps <= 1e6,
@@ -86,7 +94,8 @@ DemonstrationSamplerResult SampleAroundDemonstration(const std::vector<Eigen::Is
     PLIANT_THROW_UNLESS(poses[i].matrix().allFinite(), "SampleAroundDemonstration: pose " << i << " is not finite");
   PLIANT_THROW_UNLESS(static_cast<bool>(accept), "SampleAroundDemonstration: accept must be a callable predicate");
   const int n = static_cast<int>(poses.size());
-  const std::vector<double> envelope = TentEnvelope(n);
+  const std::vector<double> envelope = params.free_end ? RampEnvelope(n) : TentEnvelope(n);
+  const int last_perturbed = params.free_end ? n - 1 : n - 2;
   DemonstrationSamplerResult result;
   for (int k = 0; k < params.num_samples; ++k) {
     for (int attempt = 0; attempt < params.max_attempts_per_sample; ++attempt) {
@@ -94,7 +103,7 @@ DemonstrationSamplerResult SampleAroundDemonstration(const std::vector<Eigen::Is
       std::vector<std::vector<double>> noise;
       for (int axis = 0; axis < 6; ++axis) noise.push_back(SmoothNoise(n, params.smoothing_steps, rng));
       std::vector<Eigen::Isometry3d> sample = poses;
-      for (int t = 1; t + 1 < n; ++t) {
+      for (int t = 1; t <= last_perturbed; ++t) {
         const auto ti = static_cast<std::size_t>(t);
         Eigen::Vector3d dp, dr;
         for (int axis = 0; axis < 3; ++axis) {

@@ -19,6 +19,7 @@ void SensitivityLearnerParams::Validate() const {
   PLIANT_THROW_UNLESS(std::isfinite(features.metric.rotation_weight) && features.metric.rotation_weight >= 0.0,
                       "SensitivityLearnerParams: features.metric.rotation_weight must be finite and >= 0, got "
                           << features.metric.rotation_weight);
+  PLIANT_THROW_UNLESS(tip_B.allFinite(), "SensitivityLearnerParams: tip_B must be finite, got " << tip_B.transpose());
   PLIANT_THROW_UNLESS(bootstrap_replicas >= 2,
                       "SensitivityLearnerParams: bootstrap_replicas must be >= 2, got " << bootstrap_replicas);
   sampler.Validate();
@@ -79,7 +80,13 @@ const LearnedDemonstration& SensitivityLearner::AddDemonstration(const Demonstra
 
   // One stream per demonstration, so adding one does not change the samples of the others.
   core::Rng rng(core::DeriveSeed(params_.seed, demonstrations_.size()));
-  DemonstrationSamplerResult sampled = SampleAroundDemonstration(record.resampled, params_.sampler, accept, rng);
+  SampleAcceptance in_goal = accept;
+  if (params_.sampler.free_end) {
+    in_goal = [&](const std::vector<Eigen::Isometry3d>& poses) {
+      return (poses.back() * params_.tip_B - demonstration.target).norm() <= demonstration.tolerance && accept(poses);
+    };
+  }
+  DemonstrationSamplerResult sampled = SampleAroundDemonstration(record.resampled, params_.sampler, in_goal, rng);
   record.sampling = sampled.status;
   record.sample_attempts = sampled.attempts;
   record.sample_rejections = sampled.rejections;

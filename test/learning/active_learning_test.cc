@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tests of learning/sensitivity_learner.h and learning/active_learning.h on a synthetic row of
-// three soft boxes (S 1, 3, 9) with 4 cm gaps: demonstrations are featurised and sampled, the
+// three soft boxes (S 1, 3, 9) with 4 cm gaps (three_boxes_fixture.h): demonstrations are featurised and sampled, the
 // estimate has one sensitivity per object, the loop asks for tasks between facing objects, stops
 // for the reasons it names, is deterministic per seed, and rejects bad input.
 #include <pliant/learning/active_learning.h>
@@ -16,79 +16,14 @@
 
 #include <gtest/gtest.h>
 
-#include <pliant/learning/probe_task.h>
-
+#include "learning/three_boxes_fixture.h"
 #include "support/expect_throws_message.h"
 
 namespace pliant::learning {
 namespace {
 
-using deform::DeformationVoxel;
-using Environment = grid::VoxelGrid<DeformationVoxel>;
+using namespace three_boxes;  // NOLINT: the fixture's scene and helpers
 
-constexpr double kRes = 0.01;
-
-// 36 × 16 × 16 cells of 1 cm: objects 1, 2, 3 in cells x [4, 10), [14, 20), [24, 30), y and z
-// [4, 12): two 4-cell gaps, (1, 2) and (2, 3); (1, 3) never face each other.
-std::shared_ptr<Environment> ThreeBoxes(int objects = 3) {
-  auto env = std::make_shared<Environment>(grid::GridGeometry(Eigen::Isometry3d::Identity(), kRes, {36, 16, 16}),
-                                           DeformationVoxel::Empty());
-  const float s[3] = {1.0f, 3.0f, 9.0f};
-  for (int o = 0; o < objects; ++o)
-    for (int i = 4 + 10 * o; i < 10 + 10 * o; ++i)
-      for (int j = 4; j < 12; ++j)
-        for (int k = 4; k < 12; ++k) env->mutable_at({i, j, k}) = DeformationVoxel{0.5f, s[o], static_cast<std::uint32_t>(o + 1)};
-  return env;
-}
-
-TaskGeneratorParams Tasks() {
-  TaskGeneratorParams p;
-  p.min_target_distance = 0.005;
-  p.max_target_distance = 0.03;
-  p.min_clearance = 0.015;
-  p.max_edge_distance = 0.05;
-  p.tie_tolerance = 1e-6;
-  return p;
-}
-
-std::shared_ptr<const deform::DeformationCostModel> Model(std::shared_ptr<Environment> env) {
-  ProbeTaskParams probe;
-  probe.probe_length = 0.10;
-  probe.probe_radius = 0.004;
-  probe.point_spacing = 0.005;
-  return std::make_shared<deform::DeformationCostModel>(
-      std::move(env), std::make_shared<deform::PointBody>(MakeProbeBody(probe)));
-}
-
-SensitivityLearnerParams Learner() {
-  SensitivityLearnerParams p;
-  p.time_step = 0.01;
-  p.sampler.num_samples = 6;
-  p.sampler.position_stddev = 0.004;
-  p.bootstrap_replicas = 4;
-  return p;
-}
-
-// A probe held tip-down (π about x: body +z points down), its tip at `tip`.
-Eigen::Isometry3d TipDown(const Eigen::Vector3d& tip) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  X.translation() = tip + Eigen::Vector3d(0, 0, 0.05);
-  return X;
-}
-
-// A vertical insertion from 6 cm above the target down to it.
-Demonstration Descend(const DemonstrationRequest& request) {
-  Demonstration d;
-  d.task_id = request.task_id;
-  d.target = request.task.target;
-  d.tolerance = 0.005;
-  d.planner = "descend";
-  for (int i = 0; i <= 12; ++i) d.poses.push_back(TipDown(request.task.target + Eigen::Vector3d(0, 0, 0.005 * (12 - i))));
-  return d;
-}
-
-bool AcceptAll(const std::vector<Eigen::Isometry3d>&) { return true; }
 
 GTEST_TEST(SensitivityLearner, FeaturisesSamplesAndEstimatesOneSensitivityPerObject) {
   SensitivityLearner learner(Model(ThreeBoxes()), Learner());

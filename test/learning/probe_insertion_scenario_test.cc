@@ -89,11 +89,12 @@ TEST(ScenarioFiles, ProbeInsertionProbeSectionMatchesTheBodyAndTheComments) {
   ASSERT_TRUE(s.probe.has_value());
   const learning::ProbeTaskParams& p = *s.probe;
   EXPECT_DOUBLE_EQ(p.probe_length, 0.10);
-  EXPECT_DOUBLE_EQ(p.probe_radius, 0.0025);
+  EXPECT_DOUBLE_EQ(p.probe_radius, 0.0075);  // wider than the 1 cm gaps
+  EXPECT_DOUBLE_EQ(p.point_spacing, 0.0025);
   EXPECT_DOUBLE_EQ(p.mount_radius, 0.12);
-  EXPECT_TRUE(p.mount_center.isZero());
-  EXPECT_TRUE(p.position_bounds.min().isApprox(Eigen::Vector3d::Constant(-0.12)));
-  EXPECT_TRUE(p.position_bounds.max().isApprox(Eigen::Vector3d::Constant(0.12)));
+  EXPECT_TRUE(p.mount_center.isApprox(Eigen::Vector3d(0, 0, 0.07)));
+  EXPECT_TRUE(p.position_bounds.min().isApprox(Eigen::Vector3d(-0.12, -0.12, -0.05)));
+  EXPECT_TRUE(p.position_bounds.max().isApprox(Eigen::Vector3d(0.12, 0.12, 0.19)));
   ASSERT_EQ(p.collision_planes.size(), 1u);
   EXPECT_TRUE(p.collision_planes[0].normal.isApprox(Eigen::Vector3d::UnitZ()));
   EXPECT_TRUE(p.target.isApprox(Eigen::Vector3d(-0.035, 0.035, 0.03)));
@@ -156,7 +157,7 @@ TEST(ScenarioFiles, ProbeSectionBadValuesAreConfigErrorsWithFileAndLine) {
             std::string::npos);
   // Values fine one by one but not together: the section's line and Validate's field name.
   const int section_line = LineOf(text, "\n[pliant.probe]") + 1;  // the header, not a comment
-  const std::string bounds = ParseError(Replace(text, "bounds_max = 0.12 0.12 0.12", "bounds_max = 0.12 0.12 -0.5"));
+  const std::string bounds = ParseError(Replace(text, "bounds_max = 0.12 0.12 0.19", "bounds_max = 0.12 0.12 -0.5"));
   EXPECT_EQ(bounds.rfind("p.cfg:" + std::to_string(section_line) + ":", 0), 0u) << bounds;
   EXPECT_NE(bounds.find("position_bounds"), std::string::npos) << bounds;
 }

@@ -6,6 +6,7 @@
 #include <pliant/ompl_bridge/probe_insertion_planner.h>
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
@@ -26,9 +27,14 @@ using V3 = Eigen::Vector3d;
 
 const std::string kScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
 
+// The shipped probe (7.5 mm radius) is wider than the scene's 1 cm gaps, so every insertion is a
+// narrow passage that RRT-Connect rarely threads within seconds (docs/decisions.md, "Learning
+// loop"); the planner's mechanics are tested with a probe that fits the gaps.
+const std::vector<std::string> kThinProbe = {"pliant.probe:radius=0.0025", "pliant.body.cylinder.probe:radius=0.0025"};
+
 TEST(ProbeInsertionPlanner, SolvesTheProbeInsertionScene) {
   ompl::RNG::setSeed(5);
-  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(kScenario), {});
+  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(kScenario, kThinProbe), {});
   ASSERT_NE(problem.probe, nullptr);
   og::SimpleSetup& setup = *problem.setup;
   const auto* region = dynamic_cast<const ProbeGoalRegion*>(setup.getGoal().get());

@@ -18,6 +18,7 @@
 #include <pliant/learning/active_learning.h>
 #include <pliant/learning/demonstration.h>
 #include <pliant/learning/demonstration_sampler.h>
+#include <pliant/learning/insertion_demonstrator.h>
 
 namespace pliant::app {
 
@@ -60,10 +61,6 @@ class PlannedDemonstrator final {
   PlannedDemonstratorParams params_;
   std::map<std::uint32_t, double> truth_;
 };
-
-/// Sensitivity of every material object of `environment` (ids > 0). @throws
-/// std::invalid_argument if one object's voxels disagree on S (the truth would be ambiguous).
-std::map<std::uint32_t, double> ObjectSensitivities(const grid::VoxelGrid<deform::DeformationVoxel>& environment);
 
 /// The predicate PIIRL's samples must pass: every pose is a state of `problem`'s space (bounds)
 /// and the whole path re-checks from scratch under its PunctureMotionValidator (validity, task

@@ -25,4 +25,9 @@ namespace pliant::deform {
 grid::VoxelGrid<DeformationVoxel> WithObjectSensitivities(const grid::VoxelGrid<DeformationVoxel>& environment,
                                                           const std::map<std::uint32_t, double>& sensitivities);
 
+/// The sensitivity of every material object (id > 0) of `environment`: the inverse of
+/// WithObjectSensitivities (e.g. the hidden truth of a learning study).
+/// @throws std::invalid_argument if one object's voxels disagree on S (naming the object).
+std::map<std::uint32_t, double> ObjectSensitivities(const grid::VoxelGrid<DeformationVoxel>& environment);
+
 }  // namespace pliant::deform

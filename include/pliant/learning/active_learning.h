@@ -39,7 +39,8 @@ struct ActiveLearningParams {
   /// The active rule never stops before this many demonstrations (≥ 1): a bootstrap of one or
   /// two demonstrations has no spread to speak of.
   int min_demonstrations = 3;
-  /// Consecutive tasks that fail (no target, no demonstration) before the loop gives up, ≥ 1.
+  /// Consecutive demonstrations that fail (the demonstrator gives none) before the loop gives
+  /// up, ≥ 1. A pair the generator finds no target for is dropped instead (see failures).
   int max_consecutive_failures = 10;
   /// The stop tolerance and spread measure of the active rule.
   PairSelectionParams selection;

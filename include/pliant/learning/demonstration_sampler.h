@@ -4,7 +4,7 @@
 /// (Kalakrishnan, Pastor, Righetti, Schaal, "Learning Objective Functions for Manipulation",
 /// ICRA 2013; Phillips-Grafflin 2017, §4.3; research notes §2.3).
 ///
-/// Every sample has the demonstration's number of poses with the first and last pose fixed. An
+/// Every sample has the demonstration's number of poses with the first pose fixed and, unless `free_end`, the last. An
 /// interior pose t of N is moved by σ_p·e(t)·n_p(t) in position and turned by the rotation vector
 /// σ_r·e(t)·n_r(t) in the body frame (X' = (p + δp, R·exp([δr]×))), where
 ///   e(t) = min(t, N−1−t) / ((N−1)/2)
@@ -37,6 +37,11 @@ struct DemonstrationSamplerParams {
   double smoothing_steps = 4.0;
   /// Draws per sample before that sample is given up, ≥ 1.
   int max_attempts_per_sample = 20;
+  /// Perturb the last pose too, with the envelope held at its maximum from mid-way on (a ramp,
+  /// RampEnvelope) instead of falling back to 0 (the tent). For tasks whose goal is a region
+  /// (the probe's tip within a tolerance): the predicate must then check the goal, and the
+  /// samples explore where in the region to end — which is where a probe's deformation happens.
+  bool free_end = false;
 
   /// @throws std::invalid_argument naming the field and its value.
   void Validate() const;
@@ -66,6 +71,10 @@ struct DemonstrationSamplerResult {
 /// The tent envelope e(t) of the file comment for t = 0 … num_poses−1.
 /// @throws std::invalid_argument for num_poses < 3.
 std::vector<double> TentEnvelope(int num_poses);
+
+/// The ramp envelope of `free_end`: e(t) = min(1, t / ((num_poses − 1)/2)), 0 at the start
+/// only. @throws std::invalid_argument for num_poses < 3.
+std::vector<double> RampEnvelope(int num_poses);
 
 /// Unit-variance Gaussian-smoothed noise: num_poses values of one process (see the file
 /// comment), drawn from `rng` (num_poses + 2·⌈3σ⌉ normal draws).

@@ -34,8 +34,17 @@ struct SensitivityLearnerParams {
   /// Sweep resolution and the metric of the length feature. Default rotation weight 0.05 m/rad,
   /// half the shipped probe's length, so a radian costs about what the tip moves.
   TrajectoryFeatureParams features{0.0, PoseMetric{0.05}};
-  /// Samples around each demonstration (PIIRL's partition-function estimate).
-  DemonstrationSamplerParams sampler;
+  /// Samples around each demonstration (PIIRL's partition-function estimate). Default: the
+  /// end is free within the demonstration's goal region (free_end), see `tip_B`.
+  DemonstrationSamplerParams sampler = [] {
+    DemonstrationSamplerParams p;
+    p.free_end = true;
+    return p;
+  }();
+  /// The probe's tip in its body frame (ProbeTask: +length/2 on z; here the shipped 10 cm
+  /// probe's). With sampler.free_end, a sample is kept only if its last pose holds the tip within
+  /// the demonstration's tolerance of its target (and the caller's predicate accepts it).
+  Eigen::Vector3d tip_B = Eigen::Vector3d(0.0, 0.0, 0.05);
   /// The solver.
   PiirlParams piirl;
   /// Bootstrap replicas of every estimate, ≥ 2.
