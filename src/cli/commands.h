@@ -114,6 +114,25 @@ struct SimulateOptions {
   bool json = false;                 ///< One JSON object on stdout.
 };
 
+/// Options of `pliant learn` (the active-learning loop on a probe scenario, thesis ch. 4).
+struct LearnOptions {
+  std::string scenario;                  ///< Scenario file with `[pliant.probe]` (required).
+  std::vector<std::string> defines;      ///< Scenario overrides SECTION:KEY=VALUE.
+  std::string demos;                     ///< Demonstrations folder, read and written; empty: none.
+  std::string demonstrator = "planner";  ///< planner | files: who demonstrates a task without a file.
+  bool active = false;                   ///< --active (the default rule).
+  bool random = false;                   ///< --random: the uniform baseline rule.
+  int max_demos = 12;                    ///< ActiveLearningParams::max_demonstrations.
+  int min_demos = 3;                     ///< ActiveLearningParams::min_demonstrations.
+  std::uint64_t seed = 1;                ///< OMPL's global seed and the source of the loop's and learner's seeds.
+  double time = 5.0;                     ///< Planning seconds per demonstration.
+  int samples = 20;                      ///< Samples per demonstration (DemonstrationSamplerParams::num_samples).
+  int replicas = 30;                     ///< Bootstrap replicas.
+  std::string out_dir;                   ///< Write learning.json and learning.svg here.
+  bool json = false;                     ///< One JSON object on stdout.
+  bool verbose = false;                  ///< OMPL's info log on stderr.
+};
+
 /// The default scenario of `pliant plan` without arguments.
 inline constexpr const char* kDefaultScenario = "triple_wall.cfg";
 
@@ -133,6 +152,9 @@ int RunCalibrate(const CalibrateOptions& options);
 int RunValidate(const ValidateOptions& options, const std::string& argv0);
 /// Runs `pliant simulate`; returns 0.
 int RunSimulate(const SimulateOptions& options);
+/// Runs `pliant learn`; returns 0 when the loop ended (whatever the stop reason), 3 when it waits
+/// for a person's demonstration file.
+int RunLearn(const LearnOptions& options);
 /// Runs `pliant voxelize`; returns 0 after writing the grid file.
 int RunVoxelize(const VoxelizeOptions& options);
 

@@ -39,6 +39,7 @@ struct AllOptions {
   CalibrateOptions calibrate;
   ValidateOptions validate;
   SimulateOptions simulate;
+  LearnOptions learn;
 };
 
 Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
@@ -179,6 +180,41 @@ Subcommand AddSimulate(CLI::App& app, SimulateOptions& simulate) {
   return {cmd, [&simulate] { return RunSimulate(simulate); }};
 }
 
+Subcommand AddLearn(CLI::App& app, LearnOptions& learn) {
+  CLI::App* cmd = app.add_subcommand(
+      "learn",
+      "Learn object sensitivities from demonstrations of probe insertion, choosing tasks actively (thesis ch. 4)");
+  cmd->add_option("scenario", learn.scenario, "Scenario file (.cfg) with a [pliant.probe] section")->required();
+  cmd->add_option("--demos", learn.demos, "Demonstrations folder: DIR/task-NN.demo is read if present, else written");
+  cmd->add_option("--demonstrator", learn.demonstrator,
+                  "Who demonstrates a task without a file: planner (plans it) | files (write task-NN.task, exit 3)")
+      ->check(CLI::IsMember({"planner", "files"}))
+      ->capture_default_str();
+  CLI::Option* active = cmd->add_flag("--active", learn.active, "Ask about the least determined ratio (default)");
+  cmd->add_flag("--random", learn.random, "Ask about a uniformly drawn pair (the baseline)")->excludes(active);
+  AddNumberOption(cmd, "--max-demos", learn.max_demos, "Stop after this many demonstrations")
+      ->check(Positive())
+      ->capture_default_str();
+  AddNumberOption(cmd, "--min-demos", learn.min_demos, "The active rule never stops before this many")
+      ->check(Positive())
+      ->capture_default_str();
+  AddNumberOption(cmd, "--seed", learn.seed, "Seed of OMPL, the task draws and the learner")->capture_default_str();
+  AddNumberOption(cmd, "--time", learn.time, "Planning seconds per planned demonstration")
+      ->check(Positive())
+      ->capture_default_str();
+  AddNumberOption(cmd, "--samples", learn.samples, "Perturbed samples per demonstration")
+      ->check(Positive())
+      ->capture_default_str();
+  AddNumberOption(cmd, "--replicas", learn.replicas, "Bootstrap replicas (>= 2)")
+      ->check(InRange(2, 1e6))
+      ->capture_default_str();
+  cmd->add_option("--out", learn.out_dir, "Write learning.json and learning.svg into this folder");
+  cmd->add_option("--define,-D", learn.defines, "Scenario override SECTION:KEY=VALUE (repeatable)");
+  cmd->add_flag("--json", learn.json, "Print exactly one JSON object on stdout");
+  cmd->add_flag("--verbose,-v", learn.verbose, "Show OMPL's log on stderr");
+  return {cmd, [&learn] { return RunLearn(learn); }};
+}
+
 // Runs the parsed subcommand; an error is printed on stderr with exit code 1.
 // The error object a --json run prints on stdout (docs/file_formats.md, "Errors"), so that a
 // script reading stdout never gets an empty document: the message, its kind and, where known, the
@@ -252,7 +288,8 @@ int main(int argc, char** argv) {
       AddPlanners(app),                    AddBench(app, o.bench, argv0),
       AddBenchRun(app, o.bench_run, o.bench_run_seed), AddVoxelize(app, o.voxelize),
       AddPareto(app, o.pareto, argv0),     AddCalibrate(app, o.calibrate),
-      AddValidate(app, o.validate, argv0), AddSimulate(app, o.simulate)};
+      AddValidate(app, o.validate, argv0), AddSimulate(app, o.simulate),
+      AddLearn(app, o.learn)};
   // Before parsing, so that a usage error still gets its error object.
   const bool json = std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--json"; });
   if (argc > 1 && argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"

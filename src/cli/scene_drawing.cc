@@ -8,12 +8,9 @@
 #include <iomanip>
 
 namespace pliant::cli {
-namespace {
 
-using Point2 = Eigen::Vector2d;
-
-/// Andrew's monotone chain; returns the hull counter-clockwise.
-std::vector<Point2> ConvexHull(std::vector<Point2> pts) {
+std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> pts) {
+  using Point2 = Eigen::Vector2d;
   std::sort(pts.begin(), pts.end(), [](const Point2& a, const Point2& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
@@ -35,6 +32,10 @@ std::vector<Point2> ConvexHull(std::vector<Point2> pts) {
   hull.resize(k - 1);
   return hull;
 }
+
+namespace {
+
+using Point2 = Eigen::Vector2d;
 
 /// RGB of a material: rigid grey, soft orange scaled by sensitivity relative to `max_s`.
 std::array<int, 3> MaterialColour(const deform::DeformationVoxel& v, double max_s) {
@@ -142,7 +143,7 @@ void WriteSceneSvgTraces(const grid::VoxelGrid<deform::DeformationVoxel>& env,
       std::vector<Point2> pts;
       for (const Eigen::Vector3d& p_W : outline) pts.push_back(to_svg(p_W));
       if (pts.empty()) continue;
-      const std::vector<Point2> hull = ConvexHull(pts);
+      const std::vector<Point2> hull = ConvexHull2d(pts);
       out << "<polygon fill=\"#2a7fff\" fill-opacity=\"0.08\" stroke=\"#2a7fff\" stroke-opacity=\"0.35\" "
              "stroke-width=\"0.6\" points=\"";
       for (const Point2& p : hull) out << p.x() << ',' << p.y() << ' ';

@@ -13,6 +13,10 @@
 
 namespace pliant::cli {
 
+/// The convex hull of `points` (Andrew's monotone chain), counter-clockwise, duplicates removed;
+/// fewer than 3 distinct points are returned as they are (sorted).
+std::vector<Eigen::Vector2d> ConvexHull2d(std::vector<Eigen::Vector2d> points);
+
 /// Three orthographic projections (top x–y, front x–z, side y–z) of the environment: each
 /// pixel column is shaded by the fraction of material cells along the viewing ray, tinted
 /// rigid (grey) or soft (orange, darker = more sensitive); the path is drawn as a polyline and

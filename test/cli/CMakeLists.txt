@@ -14,6 +14,8 @@ pliant_add_test(validate_cli_test validate_cli_test.cc LIBS nlohmann_json::nlohm
 add_dependencies(validate_cli_test pliant_cli)
 pliant_add_test(simulate_cli_test simulate_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(simulate_cli_test pliant_cli)
+pliant_add_test(learn_cli_test learn_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(learn_cli_test pliant_cli)
 
 # The hostile-input corpus (test/data/hostile/make_hostile.py writes it into the build tree and
 # runs pliant on every case; docs/limits.md). Sanitizer builds reserve terabytes of shadow memory,
