@@ -285,11 +285,13 @@ int RunLearn(const LearnOptions& options) {
             << "stop       " << result["stop"].get<std::string>() << " after " << steps.size() << " demonstrations\n";
   if (!relatives.empty() && !relatives.back().ids.empty()) {
     const RelativeEstimate& r = relatives.back();
-    std::cout << "object       S/S_ref   16-84 %               truth\n";
+    std::cout << std::left << std::setw(13) << "object" << std::setw(10) << "S/S_ref" << std::setw(24)
+              << "16-84 % of replicas"
+              << "truth\n";
     for (std::size_t k = 0; k < r.ids.size(); ++k)
-      std::cout << std::left << std::setw(12) << ObjectLabel(r.ids[k], names) << " " << std::setw(9)
-                << FormatNumber(r.value[k]) << " [" << FormatNumber(r.low[k]) << ", " << FormatNumber(r.high[k]) << "]"
-                << std::string(6, ' ') << FormatNumber(truth.at(r.ids[k]) / truth.at(r.reference)) << "\n";
+      std::cout << std::setw(13) << ObjectLabel(r.ids[k], names) << std::setw(10) << FormatNumber(r.value[k])
+                << std::setw(24) << "[" + FormatNumber(r.low[k]) + ", " + FormatNumber(r.high[k]) + "]"
+                << FormatNumber(truth.at(r.ids[k]) / truth.at(r.reference)) << "\n";
     std::cout << "max ratio error " << FormatNumber(r.max_ratio_error) << "\n";
   }
   if (!options.out_dir.empty()) std::cout << "wrote      " << options.out_dir << "/{learning.json,learning.svg}\n";

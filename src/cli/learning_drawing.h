@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// The picture of a `pliant learn` run (thesis ch. 4, Figs. 4.x in spirit): a top view of the
+/// The picture of a `pliant learn` run (Phillips-Grafflin 2017, ch. 4): a top view of the
 /// scene's objects with the task targets and the demonstrations' tip paths, and a chart of the
 /// recovered relative sensitivities with their replica intervals beside the truth.
 #pragma once

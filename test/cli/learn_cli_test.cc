@@ -23,7 +23,14 @@ using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
 const std::string kProbe = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
-const std::string kSmall = " --max-demos 2 --min-demos 1 --samples 4 --replicas 2 --time 0.5";
+// Planning seconds per demonstration: sanitizer builds plan about 10x slower (as
+// test/ompl_bridge/planning_fixture.h's kTimeCapScale), so they get 10x the time for the same search.
+#ifdef PLIANT_SANITIZE
+const std::string kPlanTime = "5";
+#else
+const std::string kPlanTime = "0.5";
+#endif
+const std::string kSmall = " --max-demos 2 --min-demos 1 --samples 4 --replicas 2 --time " + kPlanTime;
 
 std::string ReadText(const fs::path& path) {
   std::ifstream in(path);
@@ -111,11 +118,13 @@ TEST(PliantLearn, WritesTheDocumentedJsonAndFilesAndARerunReusesTheDemonstration
 
 TEST(PliantLearn, WaitsForAPersonsRecordingAndResumesWithIt) {
   const fs::path dir = FreshDir("pliant_learn_cli_files");
-  const std::string command = "learn " + kProbe + kSmall + " --demonstrator files --json --demos " + dir.string();
+  const std::string command =
+      "learn " + kProbe + kSmall + " --random --demonstrator files --json --demos " + dir.string();
   const CliRun waiting = RunPliant(command);
   ASSERT_EQ(waiting.exit_code, 3) << waiting.out;
   const nlohmann::json w = nlohmann::json::parse(waiting.out);
   EXPECT_EQ(w["stop"], "awaiting-demonstration");
+  EXPECT_EQ(w["rule"], "random");
   EXPECT_EQ(w["steps"].size(), 0u);
   EXPECT_EQ(fs::path(w["awaiting"]["demo_file"].get<std::string>()).filename(), "task-01.demo");
   const std::string task = ReadText(dir / "task-01.task");
@@ -144,6 +153,7 @@ TEST(PliantLearn, WaitsForAPersonsRecordingAndResumesWithIt) {
   EXPECT_EQ(r["steps"][0]["demo_source"], "file");
   EXPECT_EQ(r["steps"][0]["demo_poses"], 13);
   EXPECT_TRUE(fs::exists(dir / "task-02.task")) << "and the next task asked for";
+  EXPECT_EQ(r["awaiting"]["task_file"], (dir / "task-02.task").string());
 }
 
 TEST(PliantLearn, RefusesBadInputWithAClearMessage) {
@@ -158,6 +168,10 @@ TEST(PliantLearn, RefusesBadInputWithAClearMessage) {
   std::ofstream(dir / "other" / "task-01.demo")
       << "pliant-demonstration 1\ntask_id = task-07\ntarget = 0 0 0\ntolerance = 0.005\nsource = person\n"
       << "0 0 0.1 1 0 0 0\n0 0 0.09 1 0 0 0\n";
+  fs::create_directories(dir / "moved");
+  std::ofstream(dir / "moved" / "task-01.demo")
+      << "pliant-demonstration 1\ntask_id = task-01\ntarget = 0 0 0\ntolerance = 0.005\nsource = person\n"
+      << "0 0 0.1 1 0 0 0\n0 0 0.09 1 0 0 0\n";
   const Case cases[] = {
       {"learn " + triple, "triple_wall.cfg: pliant learn needs a probe scenario"},
       {"learn " + kProbe + " --demonstrator robot", "--demonstrator"},
@@ -168,6 +182,7 @@ TEST(PliantLearn, RefusesBadInputWithAClearMessage) {
       {"learn " + kProbe + kSmall + " --demos " + (dir / "corrupt").string(), "task-01.demo:3:"},
       {"learn " + kProbe + kSmall + " --demos " + (dir / "other").string(),
        "task-01.demo: task_id 'task-07' is not the task asked for, 'task-01'"},
+      {"learn " + kProbe + kSmall + " --demos " + (dir / "moved").string(), " m from the target of task-01"},
   };
   for (const Case& c : cases) {
     const CliRun run = RunPliant(c.args + " --json");
