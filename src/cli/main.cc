@@ -192,21 +192,23 @@ Subcommand AddLearn(CLI::App& app, LearnOptions& learn) {
       ->capture_default_str();
   CLI::Option* active = cmd->add_flag("--active", learn.active, "Ask about the least determined ratio (default)");
   cmd->add_flag("--random", learn.random, "Ask about a uniformly drawn pair (the baseline)")->excludes(active);
+  // Caps (docs/limits.md): every demonstration is planned and re-estimated, every sample and
+  // replica is held and solved.
   AddNumberOption(cmd, "--max-demos", learn.max_demos, "Stop after this many demonstrations")
-      ->check(Positive())
+      ->check(InRange(1, 1000))
       ->capture_default_str();
   AddNumberOption(cmd, "--min-demos", learn.min_demos, "The active rule never stops before this many")
-      ->check(Positive())
+      ->check(InRange(1, 1000))
       ->capture_default_str();
   AddNumberOption(cmd, "--seed", learn.seed, "Seed of OMPL, the task draws and the learner")->capture_default_str();
   AddNumberOption(cmd, "--time", learn.time, "Planning seconds per planned demonstration")
       ->check(Positive())
       ->capture_default_str();
   AddNumberOption(cmd, "--samples", learn.samples, "Perturbed samples per demonstration")
-      ->check(Positive())
+      ->check(InRange(1, 10000))
       ->capture_default_str();
   AddNumberOption(cmd, "--replicas", learn.replicas, "Bootstrap replicas (>= 2)")
-      ->check(InRange(2, 1e6))
+      ->check(InRange(2, 10000))
       ->capture_default_str();
   cmd->add_option("--out", learn.out_dir, "Write learning.json and learning.svg into this folder");
   cmd->add_option("--define,-D", learn.defines, "Scenario override SECTION:KEY=VALUE (repeatable)");

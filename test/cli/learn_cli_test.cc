@@ -177,6 +177,7 @@ TEST(PliantLearn, RefusesBadInputWithAClearMessage) {
       {"learn " + kProbe + " --demonstrator robot", "--demonstrator"},
       {"learn " + kProbe + " --max-demos -1", "--max-demos"},
       {"learn " + kProbe + " --replicas 1", "--replicas"},
+      {"learn " + kProbe + " --samples 1000000000", "--samples"},
       {"learn " + kProbe + " --active --random", "--random"},
       {"learn " + kProbe + " --demonstrator files", "--demonstrator files needs --demos DIR"},
       {"learn " + kProbe + kSmall + " --demos " + (dir / "corrupt").string(), "task-01.demo:3:"},
