@@ -119,7 +119,7 @@ struct LearnOptions {
   std::string scenario;                  ///< Scenario file with `[pliant.probe]` (required).
   std::vector<std::string> defines;      ///< Scenario overrides SECTION:KEY=VALUE.
   std::string demos;                     ///< Demonstrations folder, read and written; empty: none.
-  std::string demonstrator = "planner";  ///< planner | files: who demonstrates a task without a file.
+  std::string demonstrator = "insertion";  ///< insertion | planner | files: who demonstrates a task without a file.
   bool active = false;                   ///< --active (the default rule).
   bool random = false;                   ///< --random: the uniform baseline rule.
   int max_demos = 12;                    ///< ActiveLearningParams::max_demonstrations.

@@ -50,10 +50,10 @@ const char* ToString(TaskFileStatus status) {
 
 const char* ToString(DemonstrationOrigin origin) { return origin == DemonstrationOrigin::kFile ? "file" : "planner"; }
 
-DemonstrationFolder::DemonstrationFolder(std::string folder, const app::PlannedDemonstrator* planner, double tolerance,
+DemonstrationFolder::DemonstrationFolder(std::string folder, learning::Demonstrator planner, double tolerance,
                                          std::map<std::uint32_t, std::string> object_names)
-    : folder_(std::move(folder)), planner_(planner), tolerance_(tolerance), object_names_(std::move(object_names)) {
-  PLIANT_THROW_UNLESS(!folder_.empty() || planner_ != nullptr,
+    : folder_(std::move(folder)), planner_(std::move(planner)), tolerance_(tolerance), object_names_(std::move(object_names)) {
+  PLIANT_THROW_UNLESS(!folder_.empty() || static_cast<bool>(planner_),
                       "--demonstrator files needs --demos DIR: the folder the recordings are read from");
   if (!folder_.empty()) CreateOutputFolder(folder_);
 }
@@ -83,12 +83,12 @@ std::optional<learning::Demonstration> DemonstrationFolder::operator()(const lea
     origins_[request.task_id] = DemonstrationOrigin::kFile;
     return demo;
   }
-  if (planner_ == nullptr) {
+  if (!planner_) {
     WriteTaskFile(request, TaskFileStatus::kAwaiting);
     throw AwaitingDemonstration(demo_path, TaskPath(request.task_id));
   }
   if (!folder_.empty() && IsNoDemonstrationTask(TaskPath(request.task_id))) return std::nullopt;
-  std::optional<learning::Demonstration> demo = (*planner_)(request);
+  std::optional<learning::Demonstration> demo = planner_(request);
   if (!demo) {
     if (!folder_.empty()) WriteTaskFile(request, TaskFileStatus::kNoDemonstration);
     return std::nullopt;

@@ -41,7 +41,7 @@ class AwaitingDemonstration final : public std::runtime_error {
 /// Where a demonstration came from.
 enum class DemonstrationOrigin {
   kFile,     ///< Read from `DIR/<task id>.demo`.
-  kPlanner,  ///< Planned by app::PlannedDemonstrator in this run.
+  kPlanner,  ///< Made in this run by the demonstrator (the insertion expert or a planner).
 };
 
 /// "file" or "planner".
@@ -67,12 +67,12 @@ class DemonstrationFolder final {
  public:
   /// @param folder demonstrations folder ("" = none: planned demonstrations stay in memory);
   ///        created if missing.
-  /// @param planner plans tasks without a file; nullptr = a person must record every one
+  /// @param planner plans tasks without a file; empty = a person must record every one
   ///        (`--demonstrator files`, which needs a folder).
   /// @param tolerance the task's goal tolerance (written into `.task` files).
   /// @param object_names material names by object id (for `.task` files; may be empty).
   /// @throws ArgumentError for no folder and no planner; FileError if the folder cannot be made.
-  DemonstrationFolder(std::string folder, const app::PlannedDemonstrator* planner, double tolerance,
+  DemonstrationFolder(std::string folder, learning::Demonstrator planner, double tolerance,
                       std::map<std::uint32_t, std::string> object_names);
 
   /// The demonstration of `request`: the folder's file, else the planner's (written to the
@@ -94,7 +94,7 @@ class DemonstrationFolder final {
   void WriteTaskFile(const learning::DemonstrationRequest& request, TaskFileStatus status) const;
 
   std::string folder_;
-  const app::PlannedDemonstrator* planner_;
+  learning::Demonstrator planner_;  // empty: a person records every demonstration
   double tolerance_;
   std::map<std::uint32_t, std::string> object_names_;
   std::map<std::string, DemonstrationOrigin> origins_;

@@ -18,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include <pliant/app/probe_learning.h>
+#include <pliant/deform/object_sensitivities.h>
+#include <pliant/learning/insertion_demonstrator.h>
 #include <pliant/app/scenario_problem.h>
 #include <pliant/core/random.h>
 #include <pliant/io/robot_scenario.h>
@@ -140,8 +142,9 @@ int RunLearn(const LearnOptions& options) {
   // OMPL 1.5.2 honours the seed only before its first RNG exists: seed before building anything.
   ompl::RNG::setSeed(options.seed);
   RouteOmplLogToStderr(options.verbose);
-  PLIANT_THROW_UNLESS(options.demonstrator == "planner" || options.demonstrator == "files",
-                      "--demonstrator must be planner or files, got '" << options.demonstrator << "'");
+  PLIANT_THROW_UNLESS(
+      options.demonstrator == "insertion" || options.demonstrator == "planner" || options.demonstrator == "files",
+      "--demonstrator must be insertion, planner or files, got '" << options.demonstrator << "'");
   PLIANT_THROW_UNLESS(
       !io::IsRobotScenario(options.scenario),
       options.scenario << ": pliant learn needs a probe scenario ([pliant.probe]), not a robot scenario");
@@ -152,7 +155,7 @@ int RunLearn(const LearnOptions& options) {
   // The probe problem, built once: its model is the learner's, its validator the samples' judge.
   const auto problem =
       std::make_shared<const app::DeformationProblem>(app::MakeDeformationProblem(scenario, app::ProblemOptions{}));
-  const std::map<std::uint32_t, double> truth = app::ObjectSensitivities(problem->model->environment());
+  const std::map<std::uint32_t, double> truth = deform::ObjectSensitivities(problem->model->environment());
   std::map<std::uint32_t, std::string> names;
   for (const io::ScenarioMaterial& m : scenario.materials)
     if (truth.count(m.voxel.object_id) == 1) names.emplace(m.voxel.object_id, m.name);
@@ -165,6 +168,7 @@ int RunLearn(const LearnOptions& options) {
   learner_params.sampler.num_samples = options.samples;
   learner_params.bootstrap_replicas = options.replicas;
   learner_params.seed = core::DeriveSeed(options.seed, 1);
+  learner_params.tip_B = Eigen::Vector3d(0.0, 0.0, 0.5 * scenario.probe->probe_length);
   learning::SensitivityLearner learner(problem->model, learner_params);
   learning::ActiveLearningParams params;
   params.rule = LearnRule(options);
@@ -173,14 +177,18 @@ int RunLearn(const LearnOptions& options) {
   params.seed = core::DeriveSeed(options.seed, 0);
   params.Validate();
 
-  std::unique_ptr<app::PlannedDemonstrator> planner;
-  if (options.demonstrator == "planner") {
+  const learning::SampleAcceptance accept = app::MakeProbeSampleAcceptance(problem);
+  // The synthetic expert: straight insertions (default), or an OMPL planner (--time each).
+  learning::Demonstrator planner;
+  if (options.demonstrator == "insertion") {
+    const Eigen::Isometry3d start = problem->map.ToPose(problem->setup->getProblemDefinition()->getStartState(0));
+    planner = learning::InsertionDemonstrator(problem->model, *scenario.probe, start, {}, accept);
+  } else if (options.demonstrator == "planner") {
     app::PlannedDemonstratorParams planner_params;
     planner_params.time = options.time;
-    planner = std::make_unique<app::PlannedDemonstrator>(scenario, planner_params);
+    planner = app::PlannedDemonstrator(scenario, planner_params);
   }
-  DemonstrationFolder folder(options.demos, planner.get(), scenario.probe->target_tolerance, names);
-  const learning::SampleAcceptance accept = app::MakeProbeSampleAcceptance(problem);
+  DemonstrationFolder folder(options.demos, planner, scenario.probe->target_tolerance, names);
   const std::vector<learning::ObjectPair> served = generator.PairsWithEdgePoints();
 
   std::cerr << "learn " << scenario.problem.name << ": " << truth.size() << " objects, " << served.size()

@@ -187,8 +187,9 @@ Subcommand AddLearn(CLI::App& app, LearnOptions& learn) {
   cmd->add_option("scenario", learn.scenario, "Scenario file (.cfg) with a [pliant.probe] section")->required();
   cmd->add_option("--demos", learn.demos, "Demonstrations folder: DIR/task-NN.demo is read if present, else written");
   cmd->add_option("--demonstrator", learn.demonstrator,
-                  "Who demonstrates a task without a file: planner (plans it) | files (write task-NN.task, exit 3)")
-      ->check(CLI::IsMember({"planner", "files"}))
+                  "Who demonstrates a task without a file: insertion (the straight-insertion expert) | planner "
+                  "(probeinsertion with RRT*, --time each) | files (write task-NN.task, exit 3)")
+      ->check(CLI::IsMember({"insertion", "planner", "files"}))
       ->capture_default_str();
   CLI::Option* active = cmd->add_flag("--active", learn.active, "Ask about the least determined ratio (default)");
   cmd->add_flag("--random", learn.random, "Ask about a uniformly drawn pair (the baseline)")->excludes(active);

@@ -98,3 +98,9 @@ if(PLIANT_WITH_OMPL)
   pliant_add_plain_benchmark(learned_objective_benchmark learned_objective_benchmark.cc
                              DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
+
+# The learning study (issue 12): active against random task choice over seeds (docs/benchmarks.md).
+if(PLIANT_WITH_OMPL)
+  pliant_add_plain_benchmark(learning_study learning_study.cc
+                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+endif()
