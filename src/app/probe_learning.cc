@@ -28,7 +28,6 @@ void PlannedDemonstratorParams::Validate() const {
                       "PlannedDemonstratorParams: p must be in [0, 1], got " << p);
 }
 
-
 PlannedDemonstrator::PlannedDemonstrator(io::Scenario scenario, PlannedDemonstratorParams params)
     : scenario_(std::move(scenario)), params_(std::move(params)) {
   params_.Validate();
@@ -54,8 +53,8 @@ std::optional<learning::Demonstration> PlannedDemonstrator::operator()(
   options.planner_name = params_.planner;
   const DeformationProblem problem = MakeDeformationProblem(task, options);
   og::SimpleSetup& setup = *problem.setup;
-  setup.setPlanner(
-      ompl_bridge::PlannerRegistry::Default().Allocate(params_.planner, setup.getSpaceInformation(), params_.planner_params));
+  setup.setPlanner(ompl_bridge::PlannerRegistry::Default().Allocate(params_.planner, setup.getSpaceInformation(),
+                                                                    params_.planner_params));
   const ob::PlannerStatus status = setup.solve(params_.time);
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !setup.haveExactSolutionPath()) return std::nullopt;
 
@@ -77,7 +76,8 @@ learning::SampleAcceptance MakeProbeSampleAcceptance(std::shared_ptr<const Defor
   PLIANT_THROW_UNLESS(problem != nullptr && problem->setup != nullptr,
                       "MakeProbeSampleAcceptance: the problem must not be null");
   const ob::SpaceInformationPtr si = problem->setup->getSpaceInformation();
-  const auto validator = std::dynamic_pointer_cast<const ompl_bridge::PunctureMotionValidator>(si->getMotionValidator());
+  const auto validator =
+      std::dynamic_pointer_cast<const ompl_bridge::PunctureMotionValidator>(si->getMotionValidator());
   PLIANT_THROW_UNLESS(problem->probe != nullptr && validator != nullptr,
                       "MakeProbeSampleAcceptance: the problem is not a probe problem (no PunctureMotionValidator)");
   return [problem = std::move(problem), si, validator](const std::vector<Eigen::Isometry3d>& poses) {

@@ -52,7 +52,10 @@ const char* ToString(DemonstrationOrigin origin) { return origin == Demonstratio
 
 DemonstrationFolder::DemonstrationFolder(std::string folder, learning::Demonstrator planner, double tolerance,
                                          std::map<std::uint32_t, std::string> object_names)
-    : folder_(std::move(folder)), planner_(std::move(planner)), tolerance_(tolerance), object_names_(std::move(object_names)) {
+    : folder_(std::move(folder)),
+      planner_(std::move(planner)),
+      tolerance_(tolerance),
+      object_names_(std::move(object_names)) {
   PLIANT_THROW_UNLESS(!folder_.empty() || static_cast<bool>(planner_),
                       "--demonstrator files needs --demos DIR: the folder the recordings are read from");
   if (!folder_.empty()) CreateOutputFolder(folder_);

@@ -18,13 +18,13 @@
 #include <nlohmann/json.hpp>
 
 #include <pliant/app/probe_learning.h>
-#include <pliant/deform/object_sensitivities.h>
-#include <pliant/learning/insertion_demonstrator.h>
 #include <pliant/app/scenario_problem.h>
 #include <pliant/core/random.h>
+#include <pliant/deform/object_sensitivities.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 #include <pliant/learning/active_learning.h>
+#include <pliant/learning/insertion_demonstrator.h>
 
 #include "cli_support.h"
 #include "commands.h"

@@ -29,8 +29,9 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> Perpendiculars(const Eigen::Vector3d
 }  // namespace
 
 void InsertionDemonstratorParams::Validate() const {
-  PLIANT_THROW_UNLESS(approach.allFinite() && approach.norm() > 0.0,
-                      "InsertionDemonstratorParams: approach must be finite and non-zero, got " << approach.transpose());
+  PLIANT_THROW_UNLESS(
+      approach.allFinite() && approach.norm() > 0.0,
+      "InsertionDemonstratorParams: approach must be finite and non-zero, got " << approach.transpose());
   PLIANT_THROW_UNLESS(std::isfinite(max_tilt) && max_tilt >= 0.0 && max_tilt < 0.5 * kInsertionPi,
                       "InsertionDemonstratorParams: max_tilt must be in [0, pi/2), got " << max_tilt);
   PLIANT_THROW_UNLESS(num_directions >= 1,
@@ -40,12 +41,12 @@ void InsertionDemonstratorParams::Validate() const {
                       "InsertionDemonstratorParams: entry_clearance must be finite and > 0, got " << entry_clearance);
   PLIANT_THROW_UNLESS(std::isfinite(step) && step > 0.0,
                       "InsertionDemonstratorParams: step must be finite and > 0, got " << step);
-  PLIANT_THROW_UNLESS(std::isfinite(p) && p >= 0.0 && p <= 1.0, "InsertionDemonstratorParams: p must be in [0, 1], got " << p);
+  PLIANT_THROW_UNLESS(std::isfinite(p) && p >= 0.0 && p <= 1.0,
+                      "InsertionDemonstratorParams: p must be in [0, 1], got " << p);
   PLIANT_THROW_UNLESS(std::isfinite(features.metric.rotation_weight) && features.metric.rotation_weight >= 0.0,
                       "InsertionDemonstratorParams: features.metric.rotation_weight must be finite and >= 0, got "
                           << features.metric.rotation_weight);
 }
-
 
 InsertionDemonstrator::InsertionDemonstrator(std::shared_ptr<const deform::DeformationCostModel> model,
                                              ProbeTaskParams task, const Eigen::Isometry3d& X_start,
@@ -73,7 +74,8 @@ InsertionDemonstrator::InsertionDemonstrator(std::shared_ptr<const deform::Defor
 }
 
 std::vector<InsertionCandidate> InsertionDemonstrator::Candidates(const Eigen::Vector3d& target) const {
-  PLIANT_THROW_UNLESS(target.allFinite(), "InsertionDemonstrator: the target must be finite, got " << target.transpose());
+  PLIANT_THROW_UNLESS(target.allFinite(),
+                      "InsertionDemonstrator: the target must be finite, got " << target.transpose());
   const double half_length = 0.5 * task_.params().probe_length;
   const auto [u, v] = Perpendiculars(params_.approach);
   // The weights of the truth over the feature columns (length, then the objects).

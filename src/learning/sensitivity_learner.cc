@@ -13,9 +13,9 @@ namespace pliant::learning {
 void SensitivityLearnerParams::Validate() const {
   PLIANT_THROW_UNLESS(std::isfinite(time_step) && time_step > 0.0,
                       "SensitivityLearnerParams: time_step must be finite and > 0, got " << time_step);
-  PLIANT_THROW_UNLESS(std::isfinite(features.max_point_step) && features.max_point_step >= 0.0,
-                      "SensitivityLearnerParams: features.max_point_step must be finite and >= 0, got "
-                          << features.max_point_step);
+  PLIANT_THROW_UNLESS(
+      std::isfinite(features.max_point_step) && features.max_point_step >= 0.0,
+      "SensitivityLearnerParams: features.max_point_step must be finite and >= 0, got " << features.max_point_step);
   PLIANT_THROW_UNLESS(std::isfinite(features.metric.rotation_weight) && features.metric.rotation_weight >= 0.0,
                       "SensitivityLearnerParams: features.metric.rotation_weight must be finite and >= 0, got "
                           << features.metric.rotation_weight);
@@ -28,16 +28,17 @@ void SensitivityLearnerParams::Validate() const {
 
 double MaxRatioError(const SensitivityEstimate& estimate, const std::map<std::uint32_t, double>& truth) {
   const std::size_t k = estimate.object_ids.size();
-  PLIANT_THROW_UNLESS(static_cast<std::size_t>(estimate.sensitivities.size()) == k,
-                      "MaxRatioError: the estimate has " << estimate.sensitivities.size() << " sensitivities for " << k
-                                                         << " objects");
+  PLIANT_THROW_UNLESS(
+      static_cast<std::size_t>(estimate.sensitivities.size()) == k,
+      "MaxRatioError: the estimate has " << estimate.sensitivities.size() << " sensitivities for " << k << " objects");
+  if (k == 0) return std::numeric_limits<double>::infinity();  // nothing estimated yet
   std::vector<double> s(k);
   for (std::size_t i = 0; i < k; ++i) {
     const auto it = truth.find(estimate.object_ids[i]);
     PLIANT_THROW_UNLESS(it != truth.end(), "MaxRatioError: no true sensitivity for object " << estimate.object_ids[i]);
-    PLIANT_THROW_UNLESS(std::isfinite(it->second) && it->second > 0.0,
-                        "MaxRatioError: the true sensitivity of object " << it->first << " must be finite and > 0, got "
-                                                                         << it->second);
+    PLIANT_THROW_UNLESS(
+        std::isfinite(it->second) && it->second > 0.0,
+        "MaxRatioError: the true sensitivity of object " << it->first << " must be finite and > 0, got " << it->second);
     s[i] = it->second;
   }
   double worst = 0.0;
@@ -69,10 +70,10 @@ const LearnedDemonstration& SensitivityLearner::AddDemonstration(const Demonstra
   LearnedDemonstration record;
   record.demonstration = demonstration;
   record.resampled = ResampleUniform(demonstration.poses, params_.time_step, params_.features.metric);
-  PLIANT_THROW_UNLESS(record.resampled.size() >= 3,
-                      "SensitivityLearner: demonstration '" << demonstration.task_id << "' has only "
-                                                            << record.resampled.size() << " poses at time_step "
-                                                            << params_.time_step << "; PIIRL needs >= 3 to perturb");
+  PLIANT_THROW_UNLESS(record.resampled.size() >= 3, "SensitivityLearner: demonstration '"
+                                                        << demonstration.task_id << "' has only "
+                                                        << record.resampled.size() << " poses at time_step "
+                                                        << params_.time_step << "; PIIRL needs >= 3 to perturb");
   record.features = ComputeTrajectoryFeatures(*model_, record.resampled, params_.features);
   PLIANT_THROW_UNLESS(record.features.object_ids == object_ids_,
                       "SensitivityLearner: the features' objects differ from the environment's");

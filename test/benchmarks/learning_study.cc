@@ -4,7 +4,10 @@
 // Demonstrations come from learning::InsertionDemonstrator under the scenario's own (hidden)
 // sensitivities; samples are kept valid and puncture-free by the PunctureMotionValidator.
 //
-//   learning_study [SEEDS [MAX_DEMOS [SECTION:KEY=VALUE ...]]]
+//   learning_study [SEEDS [MAX_DEMOS [--pstd M] [--rstd RAD] [--l1 L] [--samples K] [SECTION:KEY=VALUE ...]]]
+//
+// --pstd/--rstd/--l1/--samples set the sampler's position and rotation noise, PIIRL's L1 weight
+// and the samples per demonstration (defaults: the library's).
 //
 // For each rule and seed it runs RunActiveLearning up to MAX_DEMOS demonstrations (the active
 // rule's own stop is reported, and the run goes on to MAX_DEMOS so both curves have every point)
@@ -52,15 +55,14 @@ struct Run {
   int failures = 0;
 };
 
-Run RunOne(const io::Scenario& scenario, learning::TaskRule rule, std::uint64_t seed, int max_demos) {
-  ompl::RNG::setSeed(static_cast<std::uint32_t>(seed));
+Run RunOne(const io::Scenario& scenario, learning::SensitivityLearnerParams lp, learning::TaskRule rule,
+           std::uint64_t seed, int max_demos) {
   app::ProblemOptions options;
   options.objective = ompl_bridge::ObjectiveKind::kWeighted;
   auto problem = std::make_shared<const app::DeformationProblem>(app::MakeDeformationProblem(scenario, options));
   const learning::SampleAcceptance accept = app::MakeProbeSampleAcceptance(problem);
   const Eigen::Isometry3d start = problem->map.ToPose(problem->setup->getProblemDefinition()->getStartState(0));
   const learning::InsertionDemonstrator expert(problem->model, *scenario.probe, start, {}, accept);
-  learning::SensitivityLearnerParams lp;
   lp.seed = seed;
   lp.tip_B = Eigen::Vector3d(0.0, 0.0, 0.5 * scenario.probe->probe_length);
   learning::SensitivityLearner learner(problem->model, lp);
@@ -100,16 +102,31 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::stoi(argv[1]) : 10;
   const int max_demos = argc > 2 ? std::stoi(argv[2]) : 12;
   std::vector<std::string> overrides;
-  for (int i = 3; i < argc; ++i) overrides.push_back(argv[i]);
+  learning::SensitivityLearnerParams lp;
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (i + 1 < argc && (a == "--pstd" || a == "--rstd" || a == "--l1" || a == "--samples")) {
+      const double v = std::stod(argv[++i]);
+      if (a == "--pstd") lp.sampler.position_stddev = v;
+      if (a == "--rstd") lp.sampler.rotation_stddev = v;
+      if (a == "--l1") lp.piirl.l1_weight = v;
+      if (a == "--samples") lp.sampler.num_samples = static_cast<int>(v);
+    } else {
+      overrides.push_back(a);
+    }
+  }
+  lp.Validate();
   const io::Scenario scenario =
       io::LoadScenario(std::string(PLIANT_SOURCE_DATA_DIR) + "/scenarios/probe_insertion.cfg", overrides);
   std::printf("learning_study: %d seeds, up to %d demonstrations, probe_insertion.cfg", seeds, max_demos);
   for (const std::string& o : overrides) std::printf(" -D %s", o.c_str());
-  std::printf("\n");
+  std::printf("; samples %d, position noise %g m, rotation noise %g rad, L1 weight %g\n", lp.sampler.num_samples,
+              lp.sampler.position_stddev, lp.sampler.rotation_stddev, lp.piirl.l1_weight);
 
   for (const learning::TaskRule rule : {learning::TaskRule::kActive, learning::TaskRule::kRandom}) {
     std::vector<Run> runs;
-    for (int s = 1; s <= seeds; ++s) runs.push_back(RunOne(scenario, rule, static_cast<std::uint64_t>(s), max_demos));
+    for (int s = 1; s <= seeds; ++s)
+      runs.push_back(RunOne(scenario, lp, rule, static_cast<std::uint64_t>(s), max_demos));
     std::printf("\nrule %s: largest ratio error after n demonstrations (median [q1, q3] over seeds; within 10 %%)\n",
                 learning::ToString(rule));
     for (int n = 1; n <= max_demos; ++n) {

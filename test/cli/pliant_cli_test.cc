@@ -98,6 +98,11 @@ TEST(PliantCli, PlanJsonFollowsTheDocumentedContractOnEveryBundledScenario) {
                       " -D 'problem:goal.q=0 -0.1703 0 -2.1615 0 1.9912 0.7854 0.02'");
     } else if (entry.path().stem() == "se3_path_metric_test") {
       plans.push_back(file + " -D problem:goal.z=3.0625");  // the shaft, like the hole, has no clearance
+    } else if (entry.path().stem() == "probe_insertion") {
+      // The shipped probe is wider than the 1 cm gaps (so that demonstrations deform): entering a
+      // gap is a narrow passage RRT-Connect does not thread in 20 s (docs/decisions.md, "Learning
+      // loop"). The JSON contract is checked with a probe that fits the gaps.
+      plans.push_back(file + " -D pliant.probe:radius=0.0025 -D pliant.body.cylinder.probe:radius=0.0025");
     } else if (entry.path().stem() == "peg_in_hole") {
       // No lateral clearance in the hole: a sampling planner does not find it in 20 s (the
       // simulator plans into it through contact, ContactStatePropagator's SST test). Above it:

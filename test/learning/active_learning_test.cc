@@ -24,7 +24,6 @@ namespace {
 
 using namespace three_boxes;  // NOLINT: the fixture's scene and helpers
 
-
 GTEST_TEST(SensitivityLearner, FeaturisesSamplesAndEstimatesOneSensitivityPerObject) {
   SensitivityLearner learner(Model(ThreeBoxes()), Learner());
   EXPECT_EQ(learner.object_ids(), (std::vector<std::uint32_t>{1, 2, 3}));
@@ -90,6 +89,7 @@ GTEST_TEST(MaxRatioError, IsTheWorstRelativeErrorOfAnyRatio) {
   e.sensitivities = Eigen::Vector3d(1.0, 0.0, 9.0);
   EXPECT_EQ(MaxRatioError(e, truth), std::numeric_limits<double>::infinity());
   PLIANT_EXPECT_INVALID_ARGUMENT(MaxRatioError(e, {{1, 1.0}, {2, 3.0}}), "no true sensitivity for object 3");
+  EXPECT_EQ(MaxRatioError(SensitivityEstimate{}, truth), std::numeric_limits<double>::infinity());
   PLIANT_EXPECT_INVALID_ARGUMENT(MaxRatioError(e, {{1, 1.0}, {2, 0.0}, {3, 9.0}}), "must be finite and > 0");
 }
 
@@ -154,9 +154,9 @@ GTEST_TEST(RunActiveLearning, StopsAfterConsecutiveFailuresAndWithoutPairs) {
   SensitivityLearner learner(Model(ThreeBoxes()), Learner());
   ActiveLearningParams params;
   params.max_consecutive_failures = 3;
-  const LearningResult failed =
-      RunActiveLearning(learner, TaskGenerator(ThreeBoxes(), Tasks()),
-                        [](const DemonstrationRequest&) { return std::optional<Demonstration>(); }, AcceptAll, params);
+  const LearningResult failed = RunActiveLearning(
+      learner, TaskGenerator(ThreeBoxes(), Tasks()),
+      [](const DemonstrationRequest&) { return std::optional<Demonstration>(); }, AcceptAll, params);
   EXPECT_EQ(failed.stop, LearningStop::kFailures);
   EXPECT_TRUE(failed.steps.empty());
   ASSERT_EQ(failed.failures.size(), 3u);
@@ -165,10 +165,9 @@ GTEST_TEST(RunActiveLearning, StopsAfterConsecutiveFailuresAndWithoutPairs) {
 
   // One object: no pair to ask about.
   SensitivityLearner lone(Model(ThreeBoxes(1)), Learner());
-  const LearningResult none =
-      RunActiveLearning(lone, TaskGenerator(ThreeBoxes(1), Tasks()),
-                        [](const DemonstrationRequest& q) { return std::optional<Demonstration>(Descend(q)); },
-                        AcceptAll, params);
+  const LearningResult none = RunActiveLearning(
+      lone, TaskGenerator(ThreeBoxes(1), Tasks()),
+      [](const DemonstrationRequest& q) { return std::optional<Demonstration>(Descend(q)); }, AcceptAll, params);
   EXPECT_EQ(none.stop, LearningStop::kNoPairs);
   EXPECT_STREQ(ToString(none.stop), "no-pairs");
 }
@@ -178,10 +177,10 @@ GTEST_TEST(RunActiveLearning, DropsAPairItsGeneratorCannotServe) {
   TaskGeneratorParams tight = Tasks();
   tight.min_clearance = 0.03;
   SensitivityLearner learner(Model(ThreeBoxes()), Learner());
-  const LearningResult r =
-      RunActiveLearning(learner, TaskGenerator(ThreeBoxes(), tight),
-                        [](const DemonstrationRequest& q) { return std::optional<Demonstration>(Descend(q)); },
-                        AcceptAll, ActiveLearningParams{});
+  const LearningResult r = RunActiveLearning(
+      learner, TaskGenerator(ThreeBoxes(), tight),
+      [](const DemonstrationRequest& q) { return std::optional<Demonstration>(Descend(q)); }, AcceptAll,
+      ActiveLearningParams{});
   EXPECT_EQ(r.stop, LearningStop::kNoPairs);
   ASSERT_EQ(r.failures.size(), 2u);
   EXPECT_NE(r.failures[0].find("no-target-points"), std::string::npos) << r.failures[0];
@@ -190,7 +189,9 @@ GTEST_TEST(RunActiveLearning, DropsAPairItsGeneratorCannotServe) {
 GTEST_TEST(RunActiveLearning, RejectsBadInput) {
   SensitivityLearner learner(Model(ThreeBoxes()), Learner());
   const TaskGenerator generator(ThreeBoxes(), Tasks());
-  const Demonstrator demonstrator = [](const DemonstrationRequest& q) { return std::optional<Demonstration>(Descend(q)); };
+  const Demonstrator demonstrator = [](const DemonstrationRequest& q) {
+    return std::optional<Demonstration>(Descend(q));
+  };
   ActiveLearningParams params;
   params.max_demonstrations = 0;
   PLIANT_EXPECT_INVALID_ARGUMENT(RunActiveLearning(learner, generator, demonstrator, AcceptAll, params),
@@ -203,7 +204,8 @@ GTEST_TEST(RunActiveLearning, RejectsBadInput) {
   params.selection.tolerance = -1.0;
   PLIANT_EXPECT_INVALID_ARGUMENT(RunActiveLearning(learner, generator, demonstrator, AcceptAll, params), "tolerance");
   PLIANT_EXPECT_INVALID_ARGUMENT(
-      RunActiveLearning(learner, generator, Demonstrator(), AcceptAll, ActiveLearningParams{}), "demonstrator is empty");
+      RunActiveLearning(learner, generator, Demonstrator(), AcceptAll, ActiveLearningParams{}),
+      "demonstrator is empty");
   PLIANT_EXPECT_INVALID_ARGUMENT(
       RunActiveLearning(learner, generator, demonstrator, SampleAcceptance(), ActiveLearningParams{}),
       "predicate is empty");

@@ -90,9 +90,8 @@ GTEST_TEST(InsertionDemonstrator, ThePredicateDecides) {
   EXPECT_GE(second->cost, cheapest);
   EXPECT_FALSE(second->poses.back().isApprox(sorted.front().poses.back()));
   // Refuse everything: no demonstration.
-  const InsertionDemonstrator none(model, Task(), Start(), params, [](const std::vector<Eigen::Isometry3d>&) {
-    return false;
-  });
+  const InsertionDemonstrator none(model, Task(), Start(), params,
+                                   [](const std::vector<Eigen::Isometry3d>&) { return false; });
   const DemonstrationRequest request{0, "task-01", {ObjectPair(1, 2), kTarget, kTarget}};
   EXPECT_FALSE(none(request).has_value());
   const std::optional<Demonstration> d = all(request);
@@ -105,8 +104,10 @@ GTEST_TEST(InsertionDemonstrator, ThePredicateDecides) {
 
 GTEST_TEST(InsertionDemonstrator, RejectsBadInput) {
   const auto model = Model(ThreeBoxes(), kWide);
-  PLIANT_EXPECT_INVALID_ARGUMENT(InsertionDemonstrator(nullptr, Task(), Start(), {}, AcceptAll), "model must not be null");
-  PLIANT_EXPECT_INVALID_ARGUMENT(InsertionDemonstrator(model, Task(), Start(), {}, SampleAcceptance()), "predicate is empty");
+  PLIANT_EXPECT_INVALID_ARGUMENT(InsertionDemonstrator(nullptr, Task(), Start(), {}, AcceptAll),
+                                 "model must not be null");
+  PLIANT_EXPECT_INVALID_ARGUMENT(InsertionDemonstrator(model, Task(), Start(), {}, SampleAcceptance()),
+                                 "predicate is empty");
   PLIANT_EXPECT_INVALID_ARGUMENT(InsertionDemonstrator(Model(ThreeBoxes(0), kWide), Task(), Start(), {}, AcceptAll),
                                  "no material");
   InsertionDemonstratorParams p;

@@ -2,8 +2,8 @@
 // Tests of learning/piirl.h and piirl_bootstrap.h: the objective's gradient and convexity,
 // recovery of known weights on synthetic linear problems, the L1 term on an irrelevant feature,
 // standardisation invariance, the bootstrap, and every class of bad input.
-#include <pliant/learning/piirl.h>
 #include <pliant/learning/pair_selection.h>
+#include <pliant/learning/piirl.h>
 #include <pliant/learning/piirl_bootstrap.h>
 
 #include <cmath>

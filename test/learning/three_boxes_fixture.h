@@ -28,7 +28,8 @@ inline std::shared_ptr<Environment> ThreeBoxes(int objects = 3) {
   for (int o = 0; o < objects; ++o)
     for (int i = 4 + 10 * o; i < 10 + 10 * o; ++i)
       for (int j = 4; j < 12; ++j)
-        for (int k = 4; k < 12; ++k) env->mutable_at({i, j, k}) = DeformationVoxel{0.5f, s[o], static_cast<std::uint32_t>(o + 1)};
+        for (int k = 4; k < 12; ++k)
+          env->mutable_at({i, j, k}) = DeformationVoxel{0.5f, s[o], static_cast<std::uint32_t>(o + 1)};
   return env;
 }
 
@@ -53,10 +54,11 @@ inline ProbeTaskParams Probe(double radius = 0.004) {
   return probe;
 }
 
-inline std::shared_ptr<const deform::DeformationCostModel> Model(std::shared_ptr<Environment> env, double radius = 0.004) {
+inline std::shared_ptr<const deform::DeformationCostModel> Model(std::shared_ptr<Environment> env,
+                                                                 double radius = 0.004) {
   const ProbeTaskParams probe = Probe(radius);
-  return std::make_shared<deform::DeformationCostModel>(
-      std::move(env), std::make_shared<deform::PointBody>(MakeProbeBody(probe)));
+  return std::make_shared<deform::DeformationCostModel>(std::move(env),
+                                                        std::make_shared<deform::PointBody>(MakeProbeBody(probe)));
 }
 
 inline SensitivityLearnerParams Learner() {
@@ -83,7 +85,8 @@ inline Demonstration Descend(const DemonstrationRequest& request) {
   d.target = request.task.target;
   d.tolerance = 0.005;
   d.planner = "descend";
-  for (int i = 0; i <= 12; ++i) d.poses.push_back(TipDown(request.task.target + Eigen::Vector3d(0, 0, 0.005 * (12 - i))));
+  for (int i = 0; i <= 12; ++i)
+    d.poses.push_back(TipDown(request.task.target + Eigen::Vector3d(0, 0, 0.005 * (12 - i))));
   return d;
 }
 

@@ -42,8 +42,9 @@ struct PlannedDemonstratorParams {
 /// Plans demonstrations of tasks on one probe scenario. Each request becomes the scenario with
 /// its `[pliant.probe]` target moved to the task's target; the path found (exact solutions
 /// only) is the demonstration, recorded with the planner's name and the scenario's true
-/// sensitivities. Deterministic for a given OMPL seed (set it before the first call:
-/// ompl::RNG::setSeed). Not thread safe.
+/// sensitivities. Not reproducible run to run even for one OMPL seed: a time-limited planner's
+/// result depends on how far it got (`pliant learn --demos` keeps what was planned). For a
+/// deterministic expert use learning::InsertionDemonstrator. Not thread safe.
 class PlannedDemonstrator final {
  public:
   /// @throws std::invalid_argument (ArgumentError) naming `scenario`'s file for a scenario

@@ -63,10 +63,11 @@ using Demonstrator = std::function<std::optional<Demonstration>(const Demonstrat
 
 /// One completed round.
 struct LearningStep {
-  DemonstrationRequest request;             ///< The task.
-  std::optional<PairUncertainty> selected;  ///< What the active rule saw for the pair (none before the first estimate or for kRandom).
-  SensitivityEstimate estimate;             ///< After this demonstration.
-  double update_seconds = 0.0;              ///< Featurising, sampling and estimating (wall clock).
+  DemonstrationRequest request;  ///< The task.
+  std::optional<PairUncertainty>
+      selected;  ///< What the active rule saw for the pair (none before the first estimate or for kRandom).
+  SensitivityEstimate estimate;  ///< After this demonstration.
+  double update_seconds = 0.0;   ///< Featurising, sampling and estimating (wall clock).
 };
 
 /// Why the loop ended.
@@ -82,9 +83,9 @@ const char* ToString(LearningStop stop);
 
 /// The whole run.
 struct LearningResult {
-  std::vector<LearningStep> steps;  ///< One per demonstration used.
+  std::vector<LearningStep> steps;                       ///< One per demonstration used.
   LearningStop stop = LearningStop::kMaxDemonstrations;  ///< Why it ended.
-  std::vector<std::string> failures;  ///< One line per failed task (task id, pair, reason).
+  std::vector<std::string> failures;                     ///< One line per failed task (task id, pair, reason).
 };
 
 /// Runs the loop on `learner` (which may already hold demonstrations). The pairs are the

@@ -54,10 +54,10 @@ struct InsertionDemonstratorParams {
 
 /// One straight insertion and what it costs under the truth.
 struct InsertionCandidate {
-  std::vector<Eigen::Isometry3d> poses;  ///< Start, entry, then the insertion to the goal pose.
+  std::vector<Eigen::Isometry3d> poses;            ///< Start, entry, then the insertion to the goal pose.
   Eigen::Vector3d axis = Eigen::Vector3d::Zero();  ///< Probe axis (body +z, tip direction) in the world.
-  double length = 0.0;                   ///< PoseMetric length of `poses`.
-  double cost = 0.0;                     ///< (1 − p)·length + p·Σ_k S_k·n_k.
+  double length = 0.0;                             ///< PoseMetric length of `poses`.
+  double cost = 0.0;                               ///< (1 − p)·length + p·Σ_k S_k·n_k.
 };
 
 /// The synthetic expert of the file comment. Immutable after construction; operator() is const

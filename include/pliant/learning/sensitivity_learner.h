@@ -35,18 +35,26 @@ struct SensitivityLearnerParams {
   /// half the shipped probe's length, so a radian costs about what the tip moves.
   TrajectoryFeatureParams features{0.0, PoseMetric{0.05}};
   /// Samples around each demonstration (PIIRL's partition-function estimate). Default: the
-  /// end is free within the demonstration's goal region (free_end), see `tip_B`.
+  /// end is free within the demonstration's goal region (free_end), see `tip_B`; 2 mm and
+  /// 0.02 rad of noise mid-way (chosen on another assignment of sensitivities than the one the
+  /// study reports: docs/decisions.md "Learning loop").
   DemonstrationSamplerParams sampler = [] {
     DemonstrationSamplerParams p;
     p.free_end = true;
+    p.position_stddev = 0.002;
+    p.rotation_stddev = 0.02;
     return p;
   }();
   /// The probe's tip in its body frame (ProbeTask: +length/2 on z; here the shipped 10 cm
   /// probe's). With sampler.free_end, a sample is kept only if its last pose holds the tip within
   /// the demonstration's tolerance of its target (and the caller's predicate accepts it).
   Eigen::Vector3d tip_B = Eigen::Vector3d(0.0, 0.0, 0.05);
-  /// The solver.
-  PiirlParams piirl;
+  /// The solver. Default L1 weight 0.01 (chosen with the sampler's noise, above).
+  PiirlParams piirl = [] {
+    PiirlParams p;
+    p.l1_weight = 0.01;
+    return p;
+  }();
   /// Bootstrap replicas of every estimate, ≥ 2.
   int bootstrap_replicas = 30;
   /// Seed of the sampling and of the bootstrap.
@@ -58,13 +66,13 @@ struct SensitivityLearnerParams {
 
 /// One demonstration as the learner holds it.
 struct LearnedDemonstration {
-  Demonstration demonstration;                ///< As given.
-  std::vector<Eigen::Isometry3d> resampled;   ///< At `time_step` (ResampleUniform).
-  TrajectoryFeatures features;                ///< Of `resampled`.
-  PiirlDemonstration piirl;                   ///< Its increments and those of its samples.
+  Demonstration demonstration;                          ///< As given.
+  std::vector<Eigen::Isometry3d> resampled;             ///< At `time_step` (ResampleUniform).
+  TrajectoryFeatures features;                          ///< Of `resampled`.
+  PiirlDemonstration piirl;                             ///< Its increments and those of its samples.
   SamplingStatus sampling = SamplingStatus::kComplete;  ///< kIncomplete: fewer samples than asked.
-  int sample_attempts = 0;                    ///< Candidates drawn.
-  int sample_rejections = 0;                  ///< Candidates the predicate refused.
+  int sample_attempts = 0;                              ///< Candidates drawn.
+  int sample_rejections = 0;                            ///< Candidates the predicate refused.
 };
 
 /// The sensitivities PIIRL recovers from the demonstrations so far.
@@ -87,7 +95,8 @@ struct SensitivityEstimate {
 
 /// Largest relative error of any sensitivity ratio S_a/S_b (a ≠ b) of `estimate` against
 /// `truth` (object id → S): max |(ŝ_a/ŝ_b)/(s_a/s_b) − 1| over ordered pairs; +inf if an
-/// estimated ratio is undefined (ŝ_b = 0). @throws std::invalid_argument if `truth` lacks an
+/// estimated ratio is undefined (ŝ_b = 0) or nothing is estimated yet (no objects: a step before
+/// any demonstration had samples). @throws std::invalid_argument if `truth` lacks an
 /// object of the estimate or holds a value that is not finite and > 0.
 double MaxRatioError(const SensitivityEstimate& estimate, const std::map<std::uint32_t, double>& truth);
 
