@@ -244,6 +244,12 @@ TEST_F(LearnedObjectiveTest, InfiniteExactlyWhenARigidVoxelIsHit) {
 // always, S_A = 0 in nine replicas and 0.2 in one. Mean through ≈ 0.5·12·0.02 = 0.12 < 0.37 for
 // the detour; worst through ≈ 0.5·12·0.2 = 1.2 > 0.37.
 TEST(LearnedObjectivePlanning, WorstCaseGoesAroundTheUncertainObjectThatTheMeanCrosses) {
+#if defined(PLIANT_SANITIZE)
+  // A planning-quality check: 800 RRT* iterations of swept-once motion costs take 1.6 s in
+  // Release and 200 s under ASan (measured). The objective's memory safety is exercised by the
+  // other tests of this file, which run there.
+  GTEST_SKIP() << "RRT* path quality, checked in the Release build (200 s under ASan)";
+#endif
   test::TestScene scene = EmptyScene();
   Fill(scene.environment.get(), 18, 22, 4, 36, {0.5f, 1.0f, kA});
   Fill(scene.environment.get(), 34, 38, 34, 38, {0.5f, 1.0f, kB});

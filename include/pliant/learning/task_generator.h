@@ -54,8 +54,9 @@ struct TaskGeneratorParams {
   /// so the target stays between the same two objects.
   double max_target_distance = 0.02;
   /// Smallest SDF value (distance to the nearest material cell centre) at the target's cell
-  /// (finite, ≥ 0). Default 3.75 mm: the probe's radius plus half a cell, so the tip's points
-  /// clear the material's surface (the original's rule was "a probe diameter from an obstacle").
+  /// (finite, ≥ 0). Default 3.75 mm: the middle two cells of the shipped scene's 1 cm gaps at
+  /// 2.5 mm cells (chosen as a 2.5 mm probe's radius plus half a cell; the original's rule was
+  /// "a probe diameter from an obstacle"; docs/decisions.md).
   double min_clearance = 0.00375;
   /// An edge point is at most this far from both objects (> 0, +inf allowed = the original's
   /// behaviour). Default 1 cm: gaps up to 2 cm wide.
