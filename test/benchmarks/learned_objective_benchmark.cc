@@ -29,21 +29,15 @@
 #include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/learned_deformation_objective.h>
 
+#include "bench_stats.h"
+
 namespace ob = ompl::base;
 using namespace pliant;
 
 namespace {
 
-double CpuNs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using bench::Median;
+const auto CpuNs = bench::ThreadCpuNanoseconds;
 
 // B replicas of the grid's per-object S, each entry scaled by a log-normal factor (σ 0.3).
 ompl_bridge::SensitivityEnsemble Replicas(const grid::VoxelGrid<deform::DeformationVoxel>& env, int b) {

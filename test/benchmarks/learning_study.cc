@@ -33,19 +33,13 @@
 #include <pliant/learning/active_learning.h>
 #include <pliant/learning/insertion_demonstrator.h>
 
+#include "bench_stats.h"
+
 namespace {
 
 using namespace pliant;
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const double at = q * (v.size() - 1.0);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const auto hi = std::min(v.size() - 1, lo + 1);
-  if (!std::isfinite(v[lo]) || !std::isfinite(v[hi])) return v[at - lo < 0.5 ? lo : hi];
-  return v[lo] + (at - lo) * (v[hi] - v[lo]);
-}
+using bench::Quantile;
 
 struct Run {
   std::vector<double> errors;  // after 1, 2, … demonstrations

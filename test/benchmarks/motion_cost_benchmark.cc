@@ -20,24 +20,18 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <pliant/app/scenario_problem.h>
-#include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/io/scenario.h>
+#include <pliant/ompl_bridge/deformation_objectives.h>
+
+#include "bench_stats.h"
 
 namespace ob = ompl::base;
 using namespace pliant;
 
 namespace {
 
-double CpuNs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
-
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using bench::Median;
+const auto CpuNs = bench::ThreadCpuNanoseconds;
 
 struct Objective {
   std::string name;
@@ -83,9 +77,9 @@ int main(int argc, char** argv) {
     std::vector<ob::ScopedState<>> from, to;
     int valid = 0;
     double sub_states = 0.0;
-    const auto* motion_sampler = &dynamic_cast<const ompl_bridge::WeightedDeformationObjective&>(
-                                      *problems[0].setup->getOptimizationObjective())
-                                      .sampler();
+    const auto* motion_sampler =
+        &dynamic_cast<const ompl_bridge::WeightedDeformationObjective&>(*problems[0].setup->getOptimizationObjective())
+             .sampler();
     while (static_cast<int>(from.size()) < motions) {
       ob::ScopedState<> a(si), b(si);
       sampler->sampleUniform(a.get());
@@ -111,9 +105,8 @@ int main(int argc, char** argv) {
     contenders.push_back([&](std::size_t i) { return si->checkMotion(from[i].get(), to[i].get()) ? 1.0 : 0.0; });
     for (const app::DeformationProblem& p : problems) {
       const ob::OptimizationObjective* objective = p.setup->getOptimizationObjective().get();
-      contenders.push_back([objective, &from, &to](std::size_t i) {
-        return objective->motionCost(from[i].get(), to[i].get()).value();
-      });
+      contenders.push_back(
+          [objective, &from, &to](std::size_t i) { return objective->motionCost(from[i].get(), to[i].get()).value(); });
     }
     const std::size_t block = 20;
     std::vector<std::vector<double>> ratios(contenders.size());

@@ -13,23 +13,18 @@
 #include <utility>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <benchmark/benchmark.h>
+#include <Eigen/Geometry>
+
+#include "bench_stats.h"  // ThreadCpuNanoseconds
 
 namespace pliant::bench {
 
 /// One implementation under test: a name (counter prefix) and a pose query.
 struct Contender {
-  std::string name;                                        ///< Counter prefix.
+  std::string name;                                       ///< Counter prefix.
   std::function<double(const Eigen::Isometry3d&)> query;  ///< Result is fed to DoNotOptimize.
 };
-
-/// Thread CPU time, nanoseconds (excludes time while descheduled by other processes).
-inline double ThreadCpuNanoseconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
 
 /// Benchmark body. Each iteration runs every contender over the next `block` poses (cycling
 /// through `poses`), in turn. Counters: `<name>_ns` = mean CPU ns per query over the whole
