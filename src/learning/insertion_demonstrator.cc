@@ -71,6 +71,12 @@ InsertionDemonstrator::InsertionDemonstrator(std::shared_ptr<const deform::Defor
     material_box_.extend(c + Eigen::Vector3d::Constant(half));
   }
   PLIANT_THROW_UNLESS(!material_box_.isEmpty(), "InsertionDemonstrator: the environment has no material");
+  // The truth's weights over the feature columns (length, then the objects), once.
+  const std::vector<std::uint32_t> ids = MaterialObjectIds(env);
+  weights_.resize(1 + static_cast<Eigen::Index>(ids.size()));
+  weights_(0) = 1.0 - params_.p;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    weights_(1 + static_cast<Eigen::Index>(k)) = params_.p * truth_.at(ids[k]);
 }
 
 std::vector<InsertionCandidate> InsertionDemonstrator::Candidates(const Eigen::Vector3d& target) const {
@@ -78,11 +84,6 @@ std::vector<InsertionCandidate> InsertionDemonstrator::Candidates(const Eigen::V
                       "InsertionDemonstrator: the target must be finite, got " << target.transpose());
   const double half_length = 0.5 * task_.params().probe_length;
   const auto [u, v] = Perpendiculars(params_.approach);
-  // The weights of the truth over the feature columns (length, then the objects).
-  const std::vector<std::uint32_t> ids = MaterialObjectIds(model_->environment());
-  Eigen::VectorXd w(1 + static_cast<Eigen::Index>(ids.size()));
-  w(0) = 1.0 - params_.p;
-  for (std::size_t k = 0; k < ids.size(); ++k) w(1 + static_cast<Eigen::Index>(k)) = params_.p * truth_.at(ids[k]);
   const Eigen::AlignedBox3d clear(material_box_.min() - Eigen::Vector3d::Constant(params_.entry_clearance),
                                   material_box_.max() + Eigen::Vector3d::Constant(params_.entry_clearance));
 
@@ -120,7 +121,7 @@ std::vector<InsertionCandidate> InsertionDemonstrator::Candidates(const Eigen::V
       }
       const TrajectoryFeatures f = ComputeTrajectoryFeatures(*model_, cand.poses, params_.features);
       cand.length = f.totals(0);
-      cand.cost = w.dot(f.totals);
+      cand.cost = weights_.dot(f.totals);
       out.push_back(std::move(cand));
     }
   }

@@ -18,7 +18,6 @@
 #include <pliant/learning/active_learning.h>
 #include <pliant/learning/demonstration.h>
 #include <pliant/learning/demonstration_sampler.h>
-#include <pliant/learning/insertion_demonstrator.h>
 
 namespace pliant::app {
 

@@ -92,6 +92,7 @@ class InsertionDemonstrator final {
   SampleAcceptance accept_;
   std::map<std::uint32_t, double> truth_;
   Eigen::AlignedBox3d material_box_;  // world box around every material cell
+  Eigen::VectorXd weights_;           // (1 − p, p·S_k): the true cost over the feature columns
 };
 
 }  // namespace pliant::learning
