@@ -21,3 +21,5 @@
 #include <pliant/learning/sensitivity_learner.h>
 #include <pliant/learning/active_learning.h>
 #include <pliant/learning/insertion_demonstrator.h>
+// Judging what was learned: a path's deformation split by sensitivity class (thesis Table 4.1).
+#include <pliant/learning/sensitivity_classes.h>

@@ -14,7 +14,8 @@ add_library(pliant_learning
   task_generator.cc
   sensitivity_learner.cc
   active_learning.cc
-  insertion_demonstrator.cc)
+  insertion_demonstrator.cc
+  sensitivity_classes.cc)
 add_library(pliant::learning ALIAS pliant_learning)
 set_target_properties(pliant_learning PROPERTIES EXPORT_NAME learning OUTPUT_NAME pliant_learning)
 target_link_libraries(pliant_learning PUBLIC pliant_core PRIVATE NLopt::nlopt)

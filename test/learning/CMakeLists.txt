@@ -15,3 +15,4 @@ endif()
 pliant_add_test(learning_pair_selection_test pair_selection_test.cc)
 pliant_add_test(learning_active_learning_test active_learning_test.cc)  # the learner and the active loop
 pliant_add_test(learning_insertion_demonstrator_test insertion_demonstrator_test.cc)  # the synthetic expert
+pliant_add_test(learning_sensitivity_classes_test sensitivity_classes_test.cc)  # per-class costs (Table 4.1)
