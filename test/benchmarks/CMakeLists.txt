@@ -103,4 +103,7 @@ endif()
 if(PLIANT_WITH_OMPL)
   pliant_add_plain_benchmark(learning_study learning_study.cc
                              DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  # Planning with the recovered sensitivities: thesis Table 4.1 and Fig. 4.6 (docs/benchmarks.md).
+  pliant_add_plain_benchmark(learning_planning_study learning_planning_study.cc
+                             DEFINES PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
