@@ -3,6 +3,7 @@
 /// Umbrella header of the `app` layer: scenario files in, ready-to-solve OMPL problems out.
 #pragma once
 
+#include <pliant/app/learned_problem.h>
 #include <pliant/app/probe_learning.h>
 #include <pliant/app/probe_problem.h>
 #include <pliant/app/robot_problem.h>

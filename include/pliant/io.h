@@ -18,4 +18,5 @@
 #include <pliant/io/scenario.h>
 #include <pliant/io/scenario_assets.h>
 #include <pliant/io/scenario_simulation.h>
+#include <pliant/io/sensitivity_ensemble_file.h>
 #include <pliant/io/velocity_samples.h>

@@ -2,6 +2,7 @@
 # The only layer above both pliant::io and pliant::ompl; the CLI and users who want "a scenario
 # file in, an OMPL problem out" link it.
 add_library(pliant_app
+  learned_problem.cc
   probe_learning.cc
   probe_problem.cc
   robot_problem.cc

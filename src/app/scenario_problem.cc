@@ -78,7 +78,11 @@ DeformationProblem MakeDeformationProblem(const io::Scenario& scenario, const Pr
       std::make_shared<const deform::DeformationCostModel>(assets.environment, assets.body, params),
       ompl_bridge::RigidBodyStateMap(
           problem.state_space, problem.state_space == model::RigidBodySpace::kSE2 ? problem.start.position.z() : 0.0),
-      nullptr, ompl_bridge::ResolveObjective(options.objective, options.planner_name), nullptr};
+      nullptr,
+      ompl_bridge::ResolveObjective(options.objective, options.planner_name),
+      nullptr,
+      nullptr,
+      nullptr};
   if (exact)
     result.hybrid = std::make_shared<const collision::HybridCostModel>(
         std::make_shared<const model::RigidBodyCostModel>(result.model, result.map.pose_map()),

@@ -11,7 +11,7 @@ add_executable(pliant_cli main.cc plan_command.cc plan_run.cc info_command.cc cl
   pareto_command.cc calibrate_command.cc
   bench_command.cc bench_run_command.cc
   validate_command.cc voxelize_command.cc simulate_command.cc
-  learn_command.cc demonstration_folder.cc learning_drawing.cc)
+  learn_command.cc demonstration_folder.cc learning_drawing.cc learned_plan.cc)
 set_target_properties(pliant_cli PROPERTIES OUTPUT_NAME pliant RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(pliant_cli PRIVATE pliant_cli_command_line pliant::app CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(pliant_cli PRIVATE PLIANT_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct PlanOptions {
   std::string out_dir;                  ///< Write path.csv, scene.svg, scene.ply here.
   bool json = false;                    ///< One JSON object on stdout.
   bool verbose = false;                 ///< OMPL's info log on stderr.
+  std::string sensitivities;            ///< Sensitivity-ensemble file: plan with the learned objective.
+  std::string risk;                     ///< With sensitivities: mean | worst | cvar; empty: mean.
+  /// With risk cvar: the tail fraction in (0, 1]; NaN: not given (LearnedDeformationObjectiveParams' 0.1).
+  double cvar_alpha = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Options of `pliant info`.

@@ -8,6 +8,7 @@
 /// Progress on stderr, the run as one JSON object, and `learning.json` / `learning.svg`.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -23,6 +24,7 @@
 #include <pliant/deform/object_sensitivities.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
+#include <pliant/io/sensitivity_ensemble_file.h>
 #include <pliant/learning/active_learning.h>
 #include <pliant/learning/insertion_demonstrator.h>
 
@@ -136,6 +138,44 @@ learning::TaskRule LearnRule(const LearnOptions& options) {
   return options.random ? learning::TaskRule::kRandom : learning::TaskRule::kActive;
 }
 
+/// The file `pliant learn --out DIR` writes the final estimate's replicas to.
+constexpr const char* kEnsembleFileName = "sensitivities.ens";
+
+/// Writes the final estimate's bootstrap replicas (relative to its reference object) to `path`;
+/// returns the learning JSON's "sensitivity_file" entry, null (and no file) without an estimate.
+nlohmann::json WriteEnsemble(const learning::SensitivityEstimate& estimate, const io::Scenario& scenario,
+                             const std::map<std::uint32_t, std::string>& names, const LearnOptions& options,
+                             std::size_t demonstrations, const std::string& path) {
+  io::EnsembleOfEstimateResult made = io::EnsembleOfEstimate(estimate);
+  if (!made.file) {
+    std::cerr << "no " << kEnsembleFileName << ": no estimate with a positive reference sensitivity" << std::endl;
+    std::error_code ignored;  // a file of an earlier run must not pass for this run's
+    std::filesystem::remove(path, ignored);
+    return nullptr;
+  }
+  io::SensitivityEnsembleFile& file = *made.file;
+  for (const std::uint32_t id : file.object_ids)
+    if (const auto it = names.find(id); it != names.end()) file.names.emplace(id, it->second);
+  file.scenario = scenario.problem.name;
+  std::ostringstream source;
+  source << "pliant learn " << options.scenario << ", rule " << learning::ToString(LearnRule(options)) << ", seed "
+         << options.seed << ", demonstrator " << options.demonstrator << ", " << demonstrations << " demonstrations, "
+         << (made.point_estimate ? "the point estimate" : "bootstrap replicas");
+  std::string text = source.str();  // a scenario path may hold anything: keep the field one line
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  std::replace(text.begin(), text.end(), '\r', ' ');
+  file.source = text;
+  if (made.dropped_replicas > 0)
+    file.notes = std::to_string(made.dropped_replicas) + " of " + std::to_string(estimate.replicas.rows()) +
+                 " bootstrap replicas left out: reference value 0 or a ratio not finite";
+  io::WriteSensitivityEnsemble(path, file);
+  return {{"path", path},
+          {"replicas", file.replicas.rows()},
+          {"dropped_replicas", made.dropped_replicas},
+          {"point_estimate", made.point_estimate},
+          {"reference", *file.reference}};
+}
+
 }  // namespace
 
 int RunLearn(const LearnOptions& options) {
@@ -197,8 +237,10 @@ int RunLearn(const LearnOptions& options) {
             << std::endl;
   nlohmann::json steps = nlohmann::json::array();
   std::vector<RelativeEstimate> relatives;
+  learning::SensitivityEstimate final_estimate;  // the last step's
   const auto progress = [&](const learning::LearningStep& step) {
     const learning::LearnedDemonstration& record = learner.demonstrations().back();
+    final_estimate = step.estimate;
     relatives.push_back(Relative(step.estimate, served, truth, params.selection.measure));
     const RelativeEstimate& r = relatives.back();
     const auto origin = folder.origins().find(step.request.task_id);
@@ -260,6 +302,8 @@ int RunLearn(const LearnOptions& options) {
   if (!options.out_dir.empty()) {
     CreateOutputFolder(options.out_dir);
     result["out_dir"] = options.out_dir;
+    result["sensitivity_file"] = WriteEnsemble(final_estimate, scenario, names, options, steps.size(),
+                                               options.out_dir + "/" + kEnsembleFileName);
     WriteFileAtomically(options.out_dir + "/learning.json", [&](std::ostream& out) { out << result.dump(2) << "\n"; });
     LearningPicture picture;
     picture.title = scenario.problem.name + ": " + std::to_string(steps.size()) + " demonstrations, rule " +
@@ -302,7 +346,9 @@ int RunLearn(const LearnOptions& options) {
                 << FormatNumber(truth.at(r.ids[k]) / truth.at(r.reference)) << "\n";
     std::cout << "max ratio error " << FormatNumber(r.max_ratio_error) << "\n";
   }
-  if (!options.out_dir.empty()) std::cout << "wrote      " << options.out_dir << "/{learning.json,learning.svg}\n";
+  if (!options.out_dir.empty())
+    std::cout << "wrote      " << options.out_dir << "/{learning.json,learning.svg"
+              << (result["sensitivity_file"].is_null() ? "" : std::string(",") + kEnsembleFileName) << "}\n";
   return exit_code;
 }
 

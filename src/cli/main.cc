@@ -57,6 +57,10 @@ Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
   AddNumberOption(cmd, "--seed", plan.seed, "OMPL random seed")->capture_default_str();
   AddNumberOption(cmd, "--time", plan.time, "Planning time limit, seconds")->check(Positive())->capture_default_str();
   cmd->add_option("--out", plan.out_dir, "Write path.csv, scene.svg and scene.ply into this folder");
+  cmd->add_option("--sensitivities", plan.sensitivities,
+                  "Plan with learned sensitivities: a sensitivity-ensemble file (.ens, e.g. from pliant learn --out)");
+  cmd->add_option("--risk", plan.risk, "With --sensitivities: mean | worst | cvar over the replicas (default mean)");
+  AddNumberOption(cmd, "--cvar-alpha", plan.cvar_alpha, "With --risk cvar: tail fraction in (0, 1] (default 0.1)");
   cmd->add_flag("--json", plan.json, "Print exactly one JSON object on stdout");
   cmd->add_flag("--verbose,-v", plan.verbose, "Show OMPL's log on stderr");
   return {cmd, [&plan, argv0] { return RunPlan(plan, argv0); }};

@@ -8,6 +8,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <pliant/app/scenario_problem.h>
+#include <pliant/core/error.h>
 #include <pliant/io/robot_scenario.h>
 #include <pliant/io/scenario.h>
 #include <pliant/ompl_bridge/deformation_motion_validator.h>
@@ -15,6 +16,7 @@
 
 #include "cli_support.h"
 #include "commands.h"
+#include "learned_plan.h"
 #include "plan_run.h"
 #include "robot_plan.h"
 #include "scene_drawing.h"
@@ -56,12 +58,19 @@ int RunPlan(const PlanOptions& options, const std::string& argv0) {
   ompl::RNG::setSeed(options.seed);
   RouteOmplLogToStderr(options.verbose);
   CheckPlanOptions(options);
+  CheckLearnedOptions(options);
   const std::string scenario_path =
       options.scenario.empty() ? FindBundledScenario(kDefaultScenario, argv0) : options.scenario;
-  if (io::IsRobotScenario(scenario_path)) return RunRobotPlan(options, scenario_path);  // [pliant.robot]
+  if (io::IsRobotScenario(scenario_path)) {  // [pliant.robot]
+    if (!options.sensitivities.empty())
+      throw ArgumentError(scenario_path + ": --sensitivities plans rigid bodies and probes, not robot scenarios");
+    return RunRobotPlan(options, scenario_path);
+  }
   const io::Scenario scenario = io::LoadOmplAppProblem(scenario_path, options.defines);  // [benchmark] ignored
 
-  const app::DeformationProblem problem = app::MakeDeformationProblem(scenario, ToProblemOptions(options));
+  app::DeformationProblem problem = app::MakeDeformationProblem(scenario, ToProblemOptions(options));
+  nlohmann::json sensitivities;
+  if (!options.sensitivities.empty()) sensitivities = InstallSensitivities(options, scenario, &problem);
   og::SimpleSetup& setup = *problem.setup;
   PlanRun run = SolvePlan(setup, options);
   // The raw solution path: no simplification, so the reported cost is the planner's own path.
@@ -69,7 +78,7 @@ int RunPlan(const PlanOptions& options, const std::string& argv0) {
 
   ob::PlannerData data(setup.getSpaceInformation());
   run.planner->getPlannerData(data);
-  nlohmann::json result = ToJson(run, ompl_bridge::ToString(problem.objective), options);
+  nlohmann::json result = ToJson(run, problem.learned ? "learned" : ompl_bridge::ToString(problem.objective), options);
   result["scenario"] = scenario.problem.name;
   result["scenario_file"] = scenario_path;
   result["variant"] = options.variant;
@@ -92,6 +101,10 @@ int RunPlan(const PlanOptions& options, const std::string& argv0) {
       if (!recheck.valid) result["recheck_failure"] = recheck.reason;
     }
   }
+  if (problem.learned) {
+    sensitivities["path"] = run.solved ? LearnedPathJson(problem, setup.getSolutionPath()) : nlohmann::json(nullptr);
+    result["sensitivities"] = sensitivities;
+  }
   if (!options.out_dir.empty()) {
     WriteOutputs(problem, setup, run, PlanTitle(scenario.problem.name, run), options.out_dir);
     result["out_dir"] = options.out_dir;
@@ -105,6 +118,20 @@ int RunPlan(const PlanOptions& options, const std::string& argv0) {
             << "planner    " << run.planner->getName() << ", objective " << result["objective"].get<std::string>()
             << ", p " << options.p << ", seed " << options.seed << "\n";
   PrintResult(run, std::cout);
+  if (problem.learned) {
+    std::cout << "learned    " << options.sensitivities << ": " << sensitivities["replicas"].get<std::size_t>()
+              << " replicas of " << sensitivities["objects"].size() << " objects, risk "
+              << sensitivities["risk"].get<std::string>();
+    if (run.solved) {
+      const nlohmann::json& path = sensitivities["path"];
+      const auto number = [](const nlohmann::json& v) {
+        return v.is_null() ? std::string("inf") : FormatNumber(v.get<double>());
+      };
+      std::cout << "; path cost over the replicas: mean " << number(path["mean"]) << ", worst " << number(path["worst"])
+                << ", risk " << number(path["risk"]);
+    }
+    std::cout << "\n";
+  }
   std::cout << "planner    " << data.numVertices() << " vertices\n";
   if (!options.out_dir.empty()) std::cout << "wrote      " << options.out_dir << "/{path.csv,scene.svg,scene.ply}\n";
   return ExitCode(run);

@@ -11,6 +11,7 @@ add_library(pliant_io
   scenario.cc
   scenario_problem.cc
   scenario_simulation.cc
+  sensitivity_ensemble_file.cc  # issue 12: learned sensitivities as files
   probe_task_section.cc  # [pliant.probe], issue 12
   xml_depth.cc)
 add_library(pliant::io ALIAS pliant_io)

@@ -16,6 +16,8 @@ pliant_add_test(simulate_cli_test simulate_cli_test.cc LIBS nlohmann_json::nlohm
 add_dependencies(simulate_cli_test pliant_cli)
 pliant_add_test(learn_cli_test learn_cli_test.cc LIBS nlohmann_json::nlohmann_json)
 add_dependencies(learn_cli_test pliant_cli)
+pliant_add_test(learned_plan_cli_test learned_plan_cli_test.cc LIBS nlohmann_json::nlohmann_json)
+add_dependencies(learned_plan_cli_test pliant_cli)
 
 # The hostile-input corpus (test/data/hostile/make_hostile.py writes it into the build tree and
 # runs pliant on every case; docs/limits.md). Sanitizer builds reserve terabytes of shadow memory,

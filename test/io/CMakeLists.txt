@@ -14,3 +14,4 @@ pliant_add_test(omplapp_scenario_test omplapp_scenario_test.cc LIBS pliant::io)
 pliant_add_test(robot_scenario_test robot_scenario_test.cc LIBS pliant::io)
 pliant_add_test(scenario_simulation_test scenario_simulation_test.cc LIBS pliant::io)
 pliant_add_test(demonstration_file_test demonstration_file_test.cc LIBS pliant::io)  # issue 12
+pliant_add_test(sensitivity_ensemble_file_test sensitivity_ensemble_file_test.cc LIBS pliant::io)  # issue 12

@@ -20,6 +20,7 @@
 #include <pliant/deform/deformation_cost_model.h>
 #include <pliant/io/scenario.h>
 #include <pliant/learning/probe_task.h>
+#include <pliant/ompl_bridge/learned_deformation_objective.h>
 #include <pliant/ompl_bridge/objective_kind.h>
 #include <pliant/ompl_bridge/path_report.h>
 #include <pliant/ompl_bridge/rigid_body_space.h>
@@ -57,6 +58,8 @@ struct DeformationProblem {
   /// Set iff the scenario has `[pliant.probe]`: the problem then plans the probe-insertion task
   /// (app::InstallProbeTask: puncture checks and a goal region instead of the goal pose).
   std::shared_ptr<const learning::ProbeTask> probe;
+  /// Set iff app::InstallLearnedObjective replaced the objective (learned_problem.h).
+  std::shared_ptr<const ompl_bridge::LearnedDeformationObjective> learned;
 
   /// The cost model the validity checker uses: `hybrid` if set, else `model` as a rigid body.
   ompl_bridge::StateCostModel checked() const;
