@@ -334,7 +334,7 @@ io::BenchmarkLog LogHeader(const io::BenchmarkConfig& config, const std::vector<
   log.memory_limit = b.mem_limit;
   log.run_count = b.run_count;
   log.properties = {{"config", "TEXT", Word(fs::path(config.source).filename().string())},
-                    {"objective", "TEXT", b.objective},
+                    {"objective", "TEXT", b.sensitivities.empty() ? b.objective : std::string("learned")},
                     {"p", "REAL", io::FormatLogValue(b.p)},
                     {"variant", "TEXT", b.variant},
                     {"base seed", "INTEGER", std::to_string(b.seed)},

@@ -12,14 +12,17 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
+#include <pliant/app/learned_problem.h>
 #include <pliant/core/error.h>
 #include <pliant/core/number_parser.h>
 #include <pliant/io/benchmark_log.h>
+#include <pliant/io/sensitivity_ensemble_file.h>
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "bench_internal.h"
@@ -56,6 +59,27 @@ double PeakResidentMb() {
   return std::nan("");
 }
 
+// `[benchmark] pliant.sensitivities`: the learned objective over the file, as `plan --sensitivities`.
+void InstallBenchSensitivities(const io::BenchmarkConfig& config, double p, BenchPlanner* bench) {
+  const io::BenchmarkSettings& b = config.benchmark;
+  auto* problem = std::get_if<app::DeformationProblem>(&bench->problem);
+  if (problem == nullptr)
+    throw ArgumentError("[benchmark] pliant.sensitivities = " + b.sensitivities +
+                        ": the learned objective plans rigid bodies and probes, not robot scenarios");
+  const io::SensitivityEnsembleFile file = io::ReadSensitivityEnsemble(b.sensitivities);
+  app::ScenarioEnsembleResult scaled =
+      app::ScenarioEnsemble(file, b.sensitivities, config.scenario, problem->model->environment());
+  ompl_bridge::LearnedDeformationObjectiveParams params;
+  params.p = p;
+  params.risk = app::ParseSensitivityRisk(b.risk);
+  params.cvar_alpha = b.cvar_alpha;
+  try {
+    app::InstallLearnedObjective(std::move(scaled.ensemble), params, problem);
+  } catch (const std::invalid_argument& e) {
+    throw ArgumentError(b.sensitivities + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> BenchPlannerNames() { return ompl_bridge::PlannerRegistry::Default().Names(); }
@@ -87,6 +111,7 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
     }
   };
   BenchPlanner result{make_problem(), nullptr, "", {}};
+  if (!b.sensitivities.empty()) InstallBenchSensitivities(config, options.p, &result);
   if (p.p && result.objective() != ompl_bridge::ObjectiveKind::kWeighted)
     FailAt(p.file, p.p_line,
            "[planner] " + p.planner + ".pliant.p = '" + FormatNumber(*p.p) +
@@ -125,6 +150,12 @@ BenchPlanner MakeBenchPlanner(const io::BenchmarkConfig& config, std::size_t ind
   if (result.objective() == ompl_bridge::ObjectiveKind::kWeighted) {
     result.common["objective.p"] = FormatNumber(options.p);
     result.common["objective.variant"] = config.robot ? "per_state" : b.variant;  // arms charge per state
+  }
+  if (!b.sensitivities.empty()) {
+    result.common["objective"] = "learned";
+    result.common["objective.sensitivities"] = b.sensitivities;
+    result.common["objective.risk"] = b.risk;
+    if (b.risk == "cvar") result.common["objective.cvar_alpha"] = FormatNumber(b.cvar_alpha);
   }
   if (threshold) result.common["objective.threshold"] = FormatNumber(*threshold);
   return result;

@@ -18,6 +18,7 @@ namespace pliant::io {
 namespace {
 
 constexpr const char* kScenarioKey = "pliant.scenario";
+constexpr const char* kSensitivitiesKey = "pliant.sensitivities";
 
 std::string Join(const std::vector<std::string>& items) {
   std::string out;
@@ -26,9 +27,10 @@ std::string Join(const std::vector<std::string>& items) {
 }
 
 const std::vector<std::string>& BenchmarkKeys() {
-  static const std::vector<std::string> keys = {"time_limit", "mem_limit",      "run_count",   "output",
-                                                "save_paths", "simplify",       kScenarioKey,  "pliant.objective",
-                                                "pliant.p",   "pliant.variant", "pliant.seed", "pliant.grace"};
+  static const std::vector<std::string> keys = {
+      "time_limit", "mem_limit",      "run_count",   "output",       "save_paths",           "simplify",
+      kScenarioKey, "pliant.objective", "pliant.p", "pliant.variant", "pliant.seed", "pliant.grace",
+      kSensitivitiesKey, "pliant.risk", "pliant.cvar_alpha"};
   return keys;
 }
 
@@ -95,6 +97,20 @@ BenchmarkSettings ReadBenchmarkSection(const IniSection& s, const std::string& c
   if (const IniEntry* e = s.Find("pliant.grace")) {
     b.grace = e->AsDouble();
     if (b.grace < 0.0) e->Fail("pliant.grace must be >= 0 seconds");
+  }
+  // The learned objective (pliant plan --sensitivities): the weighted swept-once objective.
+  if (const IniEntry* e = s.Find(kSensitivitiesKey)) {
+    b.sensitivities = Resolve(config_file, e->AsString());
+    if (b.variant != "swept") e->Fail("the learned objective charges each cell once: set pliant.variant = swept");
+  }
+  if (const IniEntry* e = s.Find("pliant.risk")) {
+    if (b.sensitivities.empty()) e->Fail("pliant.risk needs pliant.sensitivities");
+    b.risk = std::vector<std::string>{"mean", "worst", "cvar"}.at(e->AsChoice({"mean", "worst", "cvar"}));
+  }
+  if (const IniEntry* e = s.Find("pliant.cvar_alpha")) {
+    if (b.risk != "cvar") e->Fail("pliant.cvar_alpha needs pliant.sensitivities and pliant.risk = cvar");
+    b.cvar_alpha = e->AsDouble();
+    if (!(b.cvar_alpha > 0.0 && b.cvar_alpha <= 1.0)) e->Fail("the CVaR tail fraction must be in (0, 1]");
   }
   return b;
 }
@@ -269,6 +285,12 @@ BenchmarkConfig ReadBenchmarkConfig(const IniFile& ini, const std::vector<std::s
       ours->Fail("contradicts [problem] objective = " + problem_objective);
     config.benchmark.objective = problem_objective;
   }
+  if (!config.benchmark.sensitivities.empty() && config.benchmark.objective != "auto" &&
+      config.benchmark.objective != "weighted")
+    ini.GetSection("benchmark")
+        .Find(kSensitivitiesKey)
+        ->Fail("the learned objective is weighted; the config asks for the " + config.benchmark.objective +
+               " objective");
   config.planners = ReadPlannerSections(ini, known_planners);
   return config;
 }

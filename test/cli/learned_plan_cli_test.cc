@@ -4,12 +4,14 @@
 /// `sensitivities.ens` that `pliant plan --sensitivities` reads (probe scene, probeinsertion);
 /// on a wall whose sensitivity is uncertain (0 in nine replicas, 1 in one) RRT* crosses it under
 /// the mean and goes around under the worst case, and the JSON reports the risk, B and the
-/// path's cost under every replica; bad files and options exit 1 naming the file, line or id.
+/// path's cost under every replica; `pliant bench` takes the ensemble from its config; bad files
+/// and options exit 1 naming the file, line or id.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -226,6 +228,28 @@ TEST_F(LearnedPlanCli, LearnWritesAnEnsembleThatPlanReadsOnTheProbeScene) {
   } else {
     EXPECT_TRUE(s["path"].is_null());
   }
+}
+
+TEST_F(LearnedPlanCli, BenchPlansWithTheEnsembleOfItsConfig) {
+  Write("bench.cfg", "[benchmark]\ntime_limit = " + kPlanTime +
+                         "\nmem_limit = 4096\nrun_count = 1\npliant.scenario = wall.cfg\n"
+                         "pliant.sensitivities = wall.ens\npliant.risk = worst\n\n[planner]\nrrtstar =\n");
+  const CliRun run = RunPliant("bench-run " + Path("bench.cfg") + " --index 0 --seed 1");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const nlohmann::json j = nlohmann::json::parse(run.out);
+  ASSERT_TRUE(j.contains("solution")) << j;
+  EXPECT_EQ(j["solution"]["deformation_cost"].get<double>(), 0.0) << "the worst case goes around A: " << j;
+  EXPECT_LT(j["solution"]["best_cost"].get<double>(), 2.0) << "the learned cost of a detour, not a crossing";
+
+  const CliRun bench = RunPliant("bench " + Path("bench.cfg") + " --out " + Path("bench.log"));
+  ASSERT_EQ(bench.exit_code, 0) << bench.out;
+  std::ifstream in(Path("bench.log"));
+  std::ostringstream log;
+  log << in.rdbuf();
+  for (const std::string& line :
+       std::vector<std::string>{"objective TEXT = learned", "objective = learned", "objective.risk = worst",
+                                "objective.sensitivities = " + Path("wall.ens")})
+    EXPECT_NE(log.str().find(line + "\n"), std::string::npos) << line << "\n" << log.str();
 }
 
 TEST_F(LearnedPlanCli, BadFilesAndOptionsExitOneWithAClearMessage) {

@@ -88,6 +88,37 @@ TEST(BenchmarkConfig, ReadsPliantKeys) {
   EXPECT_EQ(c.benchmark.output, "logs");
 }
 
+TEST(BenchmarkConfig, ReadsTheLearnedObjectiveKeys) {
+  const BenchmarkConfig c = Parse(Config("", "pliant.sensitivities = learned/s.ens\npliant.risk = cvar\n"
+                                             "pliant.cvar_alpha = 0.25\n"));
+  EXPECT_EQ(c.benchmark.sensitivities, "learned/s.ens") << "relative to the config's folder";
+  EXPECT_EQ(c.benchmark.risk, "cvar");
+  EXPECT_EQ(c.benchmark.cvar_alpha, 0.25);
+  const BenchmarkConfig d = Parse(Config());
+  EXPECT_TRUE(d.benchmark.sensitivities.empty());
+  EXPECT_EQ(d.benchmark.risk, "mean");
+  EXPECT_EQ(d.benchmark.cvar_alpha, 0.1);
+}
+
+TEST(BenchmarkConfigErrors, LearnedObjectiveKeysNeedEachOtherAndTheWeightedObjective) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"pliant.risk = worst\n", "[benchmark] pliant.risk = 'worst': pliant.risk needs pliant.sensitivities"},
+      {"pliant.sensitivities = s.ens\npliant.risk = best\n", "[benchmark] pliant.risk = 'best'"},
+      {"pliant.sensitivities = s.ens\npliant.cvar_alpha = 0.5\n",
+       "pliant.cvar_alpha needs pliant.sensitivities and pliant.risk = cvar"},
+      {"pliant.sensitivities = s.ens\npliant.risk = cvar\npliant.cvar_alpha = 0\n",
+       "the CVaR tail fraction must be in (0, 1]"},
+      {"pliant.variant = per_state\npliant.sensitivities = s.ens\n", "set pliant.variant = swept"},
+      {"pliant.objective = work\npliant.sensitivities = s.ens\n",
+       "[benchmark] pliant.sensitivities = 's.ens': the learned objective is weighted; the config asks for the work "
+       "objective"},
+  };
+  for (const auto& [lines, message] : cases) {
+    const std::string m = ErrorOf([&] { Parse(Config("", lines)); });
+    EXPECT_NE(m.find(message), std::string::npos) << lines << "\n" << m;
+  }
+}
+
 TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
   const BenchmarkConfig c =
       Parse(Config("trrt.range = 0.1\n"                               // 30: the last trrt (line 29)

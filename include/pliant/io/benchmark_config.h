@@ -45,6 +45,11 @@ struct BenchmarkSettings {
   std::string variant = "swept";   ///< `pliant.variant`: swept | per_state.
   std::uint32_t seed = 1;          ///< `pliant.seed`: base seed of RunSeed, in [0, 2^31).
   double grace = 10.0;             ///< `pliant.grace`: seconds past time_limit before a run is killed (>= 0).
+  /// `pliant.sensitivities`: a sensitivity-ensemble file (io/sensitivity_ensemble_file.h), resolved;
+  /// non-empty: every planner config plans with the learned objective over it. Empty: none.
+  std::string sensitivities;
+  std::string risk = "mean";  ///< `pliant.risk` (only with sensitivities): mean | worst | cvar.
+  double cvar_alpha = 0.1;    ///< `pliant.cvar_alpha` (only with risk cvar): tail fraction in (0, 1].
 };
 
 /// One `key = value` of a planner config, with its place in the file for error messages.
