@@ -180,13 +180,19 @@ TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {
             plans[0]["sensitivities"]["path"]["worst"].get<double>())
       << "the worst-case plan has the smaller worst case";
 
-  // CVaR: the option reaches the report; text output names the file and the risk.
-  const CliRun cvar = RunPliant("plan " + Path("wall.cfg") + " --planner rrtstar --time 0.2 --sensitivities " +
-                                Path("wall.ens") + " --risk cvar --cvar-alpha 0.3 --json");
+  // CVaR: the option reaches the report; text output names the file and the risk (RRT-Connect:
+  // the first path, quickly).
+  const CliRun cvar = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kPlanTime +
+                                " --sensitivities " + Path("wall.ens") + " --risk cvar --cvar-alpha 0.3 --json");
   ASSERT_EQ(cvar.exit_code, 0) << cvar.out;
-  EXPECT_EQ(nlohmann::json::parse(cvar.out)["sensitivities"]["cvar_alpha"], 0.3);
-  const CliRun text =
-      RunPliant("plan " + Path("wall.cfg") + " --planner rrtstar --time 0.2 --sensitivities " + Path("wall.ens"));
+  const nlohmann::json c = nlohmann::json::parse(cvar.out)["sensitivities"];
+  EXPECT_EQ(c["cvar_alpha"], 0.3);
+  std::vector<double> costs = c["path"]["replica_costs"].get<std::vector<double>>();
+  std::sort(costs.rbegin(), costs.rend());
+  EXPECT_NEAR(c["path"]["risk"].get<double>(), (costs[0] + costs[1] + costs[2]) / 3.0, 1e-9)
+      << "the path's CVaR: the mean of its ⌈0.3·10⌉ = 3 worst replica costs";
+  const CliRun text = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kPlanTime +
+                                " --sensitivities " + Path("wall.ens"));
   ASSERT_EQ(text.exit_code, 0) << text.out;
   EXPECT_NE(text.out.find("objective learned"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("10 replicas of 2 objects, risk mean"), std::string::npos) << text.out;
