@@ -29,14 +29,23 @@ void ValidateMaterialShape(const MaterialShape& s) {
   ValidateDeformationVoxel(s.material, who);
 }
 
-bool ShapeContains(const MaterialShape& s, const Eigen::Vector3d& p_P, double inflate) {
+namespace {
+
+// ShapeContains for a point already in the shape's frame: RasterizeShapes inverts each pose once,
+// not once per cell (the same X_SP, so the same result bit for bit).
+bool ContainsInShapeFrame(const MaterialShape& s, const Eigen::Vector3d& p_S, double inflate) {
   constexpr double kSlack = 1e-9;
-  const Eigen::Vector3d p_S = s.pose.inverse() * p_P;
   if (s.kind == ShapeKind::kBox)
     return (p_S.cwiseAbs().array() <= (0.5 * s.size.array() + inflate + kSlack)).all();
   const double r = s.radius + inflate + kSlack;
   if (s.kind == ShapeKind::kSphere) return p_S.squaredNorm() <= r * r;
   return std::abs(p_S.z()) <= 0.5 * s.length + inflate + kSlack && p_S.head<2>().squaredNorm() <= r * r;
+}
+
+}  // namespace
+
+bool ShapeContains(const MaterialShape& s, const Eigen::Vector3d& p_P, double inflate) {
+  return ContainsInShapeFrame(s, s.pose.inverse() * p_P, inflate);
 }
 
 Eigen::AlignedBox3d ShapeBounds(const MaterialShape& s, double inflate) {
@@ -72,11 +81,12 @@ void RasterizeShapes(const std::vector<MaterialShape>& shapes, double padding,
       lo[a] = static_cast<int>(std::clamp(std::floor(bounds_G.min()[a] / g.resolution() - 0.5), 0.0, n));
       hi[a] = static_cast<int>(std::clamp(std::ceil(bounds_G.max()[a] / g.resolution()), -1.0, n - 1.0));
     }
+    const Eigen::Isometry3d X_SP = s.pose.inverse();
     for (int k = lo.z(); k <= hi.z(); ++k)
       for (int j = lo.y(); j <= hi.y(); ++j)
         for (int i = lo.x(); i <= hi.x(); ++i) {
           const grid::GridIndex cell(i, j, k);
-          if (ShapeContains(s, g.CellCenter(cell), inflate)) (*grid)[g.LinearIndex(cell)] = s.material;
+          if (ContainsInShapeFrame(s, X_SP * g.CellCenter(cell), inflate)) (*grid)[g.LinearIndex(cell)] = s.material;
         }
   }
 }

@@ -53,7 +53,8 @@ SurfaceNormalGrid::SurfaceNormalGrid(std::shared_ptr<const grid::SignedDistanceF
       lo[axis] = std::max(c[axis] - 1, 0);
       hi[axis] = std::min(c[axis] + 1, n[axis] - 1);
       const int span = hi[axis] - lo[axis];
-      gradient_G[axis] = span == 0 ? 0.0 : (d.at(hi) - d.at(lo)) / span;
+      // lo and hi are clamped into the grid: unchecked access (this loop visits every filled cell).
+      gradient_G[axis] = span == 0 ? 0.0 : (d[g.LinearIndex(hi)] - d[g.LinearIndex(lo)]) / span;
     }
     CellNormals cell;
     const double norm = gradient_G.norm();
