@@ -82,6 +82,7 @@ add_library(pliant_core
   src/deform/voxel_topology.cc
   src/model/cost_model.cc
   src/model/kinematic_tree.cc
+  src/model/smallest_point_cost.cc
   src/model/voxelize.cc
   src/planning/deformation_astar.cc
   src/sim/contact_simulator.cc

@@ -17,7 +17,7 @@ struct PlanOptions {
   std::vector<std::string> defines;     ///< Scenario overrides SECTION:KEY=VALUE.
   std::string planner = "trrt";         ///< Registry name.
   std::vector<std::string> params;      ///< Planner parameter overrides KEY=VALUE.
-  std::string objective = "auto";       ///< auto | weighted | work | integral.
+  std::string objective = "auto";       ///< auto | weighted | work | relative_work | integral | ….
   std::string variant = "swept";        ///< Deformation term of the weighted objective: swept | per_state.
   double p = 0.5;                       ///< Pareto weight.
   std::uint64_t seed = 1;               ///< OMPL's global seed, set before anything random exists.

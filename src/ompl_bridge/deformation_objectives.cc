@@ -11,6 +11,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <pliant/core/error.h>
+#include <pliant/model/smallest_point_cost.h>
 #include <pliant/ompl_bridge/internal/motion_cost_cache.h>
 #include <pliant/ompl_bridge/internal/sub_state_costs.h>
 
@@ -43,25 +44,36 @@ ob::Cost DeformationIntegralObjective::motionCost(const ob::State* s1, const ob:
 
 // ----------------------------------------------------------------------------------------------
 DeformationWorkObjective::DeformationWorkObjective(const ob::SpaceInformationPtr& si, StateCostModel cost,
-                                                   double path_length_weight, double resolution)
+                                                   double path_length_weight, double resolution, WorkScale scale)
     : MechanicalWorkOptimizationObjective(si, path_length_weight),
-      sampler_(internal::CheckedSpaceInformation(si, "DeformationWorkObjective").get(), std::move(cost),
-               resolution),
-      cache_(std::make_shared<internal::MotionCostCache>(si->getStateSpace())) {
+      sampler_(internal::CheckedSpaceInformation(si, "DeformationWorkObjective").get(), std::move(cost), resolution),
+      cache_(std::make_shared<internal::MotionCostCache>(si->getStateSpace())),
+      scale_(scale),
+      cost_unit_(1.0) {
   PLIANT_THROW_UNLESS(std::isfinite(path_length_weight) && path_length_weight >= 0.0,
                       "DeformationWorkObjective: path_length_weight must be finite and >= 0, got "
                           << path_length_weight);
-  description_ = "Deformation Work";
+  PLIANT_THROW_UNLESS(scale == WorkScale::kLinear || scale == WorkScale::kRelative,
+                      "DeformationWorkObjective: invalid work scale " << static_cast<int>(scale));
+  if (scale_ == WorkScale::kRelative) {
+    const double unit = model::SmallestPointCost(sampler_.cost().model());
+    if (unit > 0.0) cost_unit_ = unit;
+  }
+  description_ = scale_ == WorkScale::kLinear ? "Deformation Work" : "Relative Deformation Work";
+}
+
+double DeformationWorkObjective::Scaled(double c) const {
+  return scale_ == WorkScale::kLinear ? c : std::log1p(c / cost_unit_);  // log1p(+inf) = +inf
 }
 
 ob::Cost DeformationWorkObjective::stateCost(const ob::State* s) const {
-  return ob::Cost(sampler_.cost().CostOrInfinity(s));
+  return ob::Cost(Scaled(sampler_.cost().CostOrInfinity(s)));
 }
 
 ob::Cost DeformationWorkObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
   return ob::Cost(cache_->Get(s1, s2, [&] {
     const std::optional<double> work = internal::PositiveIncrements(
-        sampler_, s1, s2, [&](const ob::State* s) { return sampler_.cost().CostOrInfinity(s); });
+        sampler_, s1, s2, [&](const ob::State* s) { return Scaled(sampler_.cost().CostOrInfinity(s)); });
     return work ? *work + pathLengthWeight_ * si_->distance(s1, s2) : infiniteCost().value();
   }));
 }

@@ -20,12 +20,13 @@ ObjectiveKind ParseObjectiveKind(const std::string& name) {
   if (name == "auto") return ObjectiveKind::kAuto;
   if (name == "weighted") return ObjectiveKind::kWeighted;
   if (name == "work") return ObjectiveKind::kWork;
+  if (name == "relative_work") return ObjectiveKind::kRelativeWork;
   if (name == "integral") return ObjectiveKind::kIntegral;
   if (name == "length") return ObjectiveKind::kLength;
   if (name == "max min clearance" || name == "max_min_clearance") return ObjectiveKind::kMaxMinClearance;
   if (name == "mechanical work" || name == "mechanical_work") return ObjectiveKind::kMechanicalWork;
-  throw ArgumentError("objective must be auto, weighted, work, integral, length, max min clearance or mechanical "
-                      "work, got '" + name + "'");
+  throw ArgumentError("objective must be auto, weighted, work, relative_work, integral, length, max min clearance "
+                      "or mechanical work, got '" + name + "'");
 }
 
 std::string ToString(ObjectiveKind kind) {
@@ -33,6 +34,8 @@ std::string ToString(ObjectiveKind kind) {
     case ObjectiveKind::kAuto: return "auto";
     case ObjectiveKind::kWeighted: return "weighted";
     case ObjectiveKind::kWork: return "work";
+    case ObjectiveKind::kRelativeWork:
+      return "relative_work";
     case ObjectiveKind::kIntegral: return "integral";
     case ObjectiveKind::kLength: return "length";
     case ObjectiveKind::kMaxMinClearance: return "max_min_clearance";
@@ -45,7 +48,7 @@ ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_na
   if (kind != ObjectiveKind::kAuto) return kind;
   const bool trrt_family = planner_name == "trrt" || planner_name == "bitrrt" || planner_name == "lbtrrt" ||
                            planner_name == "gradienttrrt";
-  return trrt_family ? ObjectiveKind::kWork : ObjectiveKind::kWeighted;
+  return trrt_family ? ObjectiveKind::kRelativeWork : ObjectiveKind::kWeighted;
 }
 
 ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const ob::SpaceInformationPtr& si,
@@ -55,6 +58,8 @@ ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const 
   switch (kind) {
     case ObjectiveKind::kWeighted: return std::make_shared<WeightedDeformationObjective>(si, cost, p, variant);
     case ObjectiveKind::kWork: return std::make_shared<DeformationWorkObjective>(si, cost);
+    case ObjectiveKind::kRelativeWork:
+      return std::make_shared<DeformationWorkObjective>(si, cost, 1e-5, 0.0, WorkScale::kRelative);
     case ObjectiveKind::kIntegral: return std::make_shared<DeformationIntegralObjective>(si, cost);
     case ObjectiveKind::kLength: return std::make_shared<ob::PathLengthOptimizationObjective>(si);
     case ObjectiveKind::kMaxMinClearance: return std::make_shared<ob::MaximizeMinClearanceObjective>(si);

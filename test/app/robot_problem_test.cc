@@ -8,6 +8,7 @@
 #include <pliant/app/robot_problem.h>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <string>
@@ -18,6 +19,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <pliant/ompl_bridge/deformation_objectives.h>
 #include <pliant/ompl_bridge/gradient_trrt_planner.h>
 #include <pliant/ompl_bridge/motion_sampler.h>
 #include <pliant/ompl_bridge/planner_registry.h>
@@ -43,9 +45,11 @@ class PandaSoftReach : public ::testing::Test {
     ompl::RNG::setSeed(7);
     scenario_ = io::LoadRobotScenario(kScenario, {"pliant.robot:data_dir=" + kSharedData});
   }
-  RobotProblem Make(const std::string& planner, const std::vector<std::string>& overrides = {}) const {
+  RobotProblem Make(const std::string& planner, const std::vector<std::string>& overrides = {},
+                    ObjectiveKind objective = ObjectiveKind::kAuto) const {
     ProblemOptions options;
     options.planner_name = planner;
+    options.objective = objective;
     if (overrides.empty()) return MakeRobotProblem(scenario_, options);
     std::vector<std::string> all{"pliant.robot:data_dir=" + kSharedData};
     all.insert(all.end(), overrides.begin(), overrides.end());
@@ -176,8 +180,25 @@ void ExpectSolves(const RobotProblem& p, const std::string& planner,
 
 TEST_F(PandaSoftReach, StockRrtConnectSolvesThroughTheChecker) { ExpectSolves(Make("rrtconnect"), "rrtconnect"); }
 
-TEST_F(PandaSoftReach, StockTrrtSolvesWithTheWorkObjective) {
+TEST_F(PandaSoftReach, StockTrrtWithOmplsDefaultsSolvesWithTheRelativeWork) {
+  // T-RRT's auto objective climbs ratios of the cost (WorkScale::kRelative); with it stock T-RRT
+  // and every one of OMPL's default parameters reaches the goal inside the foam (goal cost 1052,
+  // ln(1 + 1052) = 6.96 in relative work). Seeded, so the run is the same in every build type.
   const RobotProblem p = Make("trrt");
+  EXPECT_EQ(p.objective, ObjectiveKind::kRelativeWork);
+  const auto* work = dynamic_cast<const DeformationWorkObjective*>(p.setup->getOptimizationObjective().get());
+  ASSERT_NE(work, nullptr);
+  EXPECT_EQ(work->scale(), WorkScale::kRelative);
+  EXPECT_DOUBLE_EQ(work->cost_unit(), 1.0);  // a rigid link point in a foam cell (D 0.8, S 1)
+  ExpectSolves(p, "trrt");
+  EXPECT_NEAR(p.setup->getSolutionPath().getStates().empty()
+                  ? 0.0
+                  : work->stateCost(p.setup->getSolutionPath().getStates().back()).value(),
+              std::log1p(Cost(p, scenario_.goal_q)), 0.2);  // the path ends in the foam, at the goal
+}
+
+TEST_F(PandaSoftReach, StockTrrtSolvesWithTheLinearWorkAndAGoalBias) {
+  const RobotProblem p = Make("trrt", {}, ObjectiveKind::kWork);
   EXPECT_EQ(p.objective, ObjectiveKind::kWork);
   // Stock T-RRT's default goal bias (0.05) left it 0.88 rad short of the goal after 50k states
   // in 60 s (measured: its temperature collapses after each small uphill step, so the steep final
@@ -189,7 +210,7 @@ TEST_F(PandaSoftReach, GradientTrrtSolvesThroughTheSeam) {
   // GradienT-RRT plans for arms through the same cost-model seam as for rigid bodies: the Eq. 3.2
   // gradient of the arm (point Jacobians) pushes new states, q ⊕ v = q + v.
   const RobotProblem p = Make("gradienttrrt");
-  EXPECT_EQ(p.objective, ObjectiveKind::kWork);
+  EXPECT_EQ(p.objective, ObjectiveKind::kRelativeWork);
   ExpectSolves(p, "gradienttrrt", {{"goal_bias", "0.5"}});
   const auto* planner = p.setup->getPlanner()->as<GradientTrrtPlanner>();
   EXPECT_GT(planner->stats().iterations, 0);

@@ -23,10 +23,12 @@ namespace og = ompl::geometric;
 std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
 
 TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
-  for (const char* name : {"auto", "weighted", "work", "integral"}) EXPECT_EQ(ToString(ParseObjectiveKind(name)), name);
+  for (const char* name : {"auto", "weighted", "work", "relative_work", "integral"})
+    EXPECT_EQ(ToString(ParseObjectiveKind(name)), name);
   PLIANT_EXPECT_INVALID_ARGUMENT(ParseObjectiveKind("best"), "best");
-  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "trrt"), ObjectiveKind::kWork);
-  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "bitrrt"), ObjectiveKind::kWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "trrt"), ObjectiveKind::kRelativeWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "bitrrt"), ObjectiveKind::kRelativeWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kWork, "trrt"), ObjectiveKind::kWork);
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "rrtstar"), ObjectiveKind::kWeighted);
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kIntegral, "trrt"), ObjectiveKind::kIntegral);
 }

@@ -111,7 +111,7 @@ TEST_F(PliantBench, LogLoadsIntoPlannerArenaSchema) {
             (std::vector<std::string>{"triple_wall|5.0|4096.0|3|11|11|auto"}));
   const std::vector<std::string> settings =
       Query(db,
-            "SELECT settings LIKE '%range = 0.02%', settings LIKE '%objective = work%' FROM plannerConfigs "
+            "SELECT settings LIKE '%range = 0.02%', settings LIKE '%objective = relative_work%' FROM plannerConfigs "
             "WHERE name = 'geometric_TRRT_short'");
   EXPECT_EQ(settings, (std::vector<std::string>{"1|1"}));
   EXPECT_EQ(Query(db, "SELECT description FROM enums WHERE name = 'status' AND value = 6"),
@@ -193,12 +193,12 @@ TEST_F(PliantBench, PerPlannerParetoWeightIsUsedAndRecorded) {
   // Each config's settings lines follow its name: objective.p is the config's own weight.
   EXPECT_EQ(text.find("objective.p = ", own), text.find("objective.p = 0.1\n", own));
   EXPECT_EQ(text.find("objective.p = ", shared), text.find("objective.p = 0.5\n", shared));
-  // T-RRT's auto objective is the work objective, which has no p: an error, not a silent no-op.
+  // T-RRT's auto objective is the relative work objective, which has no p: an error, not a silent no-op.
   std::ofstream(config_, std::ios::app) << "trrt.pliant.p = 0.3\n";  // line 17: TRRT_short
   const Outcome bad = Bench("--out " + (dir_ / "bad.log").string());
   EXPECT_EQ(bad.exit_code, 1) << bad.out;
   EXPECT_NE(bad.out.find("tiny.cfg:17: [planner] trrt.pliant.p = '0.3': p weighs the weighted objective, but this "
-                         "config uses the work objective"),
+                         "config uses the relative_work objective"),
             std::string::npos)
       << bad.out;
 }

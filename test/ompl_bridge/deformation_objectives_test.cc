@@ -5,6 +5,8 @@
 #include <pliant/ompl_bridge/deformation_objectives.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -71,6 +73,57 @@ TEST_F(ObjectivesTest, WorkIsPositiveUphillAndZeroDownhill) {
   EXPECT_THROW(DeformationWorkObjective(p_->si, p_->model, *p_->map, -1.0), std::invalid_argument);
 }
 
+TEST_F(ObjectivesTest, RelativeWorkClimbsRatiosOfTheSmallestPointCost) {
+  const double w = 1e-5;
+  const DeformationWorkObjective linear(p_->si, p_->model, *p_->map);
+  const DeformationWorkObjective relative(p_->si, p_->model, *p_->map, w, 0.0, WorkScale::kRelative);
+  EXPECT_EQ(linear.scale(), WorkScale::kLinear);
+  EXPECT_EQ(relative.scale(), WorkScale::kRelative);
+  EXPECT_DOUBLE_EQ(relative.cost_unit(), 2.0);  // the rigid point in the D 0.5, S 2 slab
+  EXPECT_FALSE(relative.isSymmetric());
+  // g = ln(1 + c/u): 0 outside, ln 2 in the slab, +inf in the wall.
+  EXPECT_DOUBLE_EQ(relative.stateCost(At(0.015).get()).value(), 0.0);
+  EXPECT_DOUBLE_EQ(relative.stateCost(At(0.045).get()).value(), std::log(2.0));
+  EXPECT_TRUE(std::isinf(relative.stateCost(At(0.105).get()).value()));
+  // Into the slab ln 2, out of it only the length term, over it the interpolated ridge ln 2.
+  EXPECT_NEAR(relative.motionCost(At(0.015).get(), At(0.045).get()).value(), std::log(2.0) + w * Distance(0.015, 0.045),
+              1e-15);
+  EXPECT_NEAR(relative.motionCost(At(0.045).get(), At(0.080).get()).value(), w * Distance(0.045, 0.080), 1e-15);
+  EXPECT_NEAR(relative.motionCost(At(0.015).get(), At(0.080).get()).value(), std::log(2.0) + w * Distance(0.015, 0.080),
+              1e-15);
+  EXPECT_FALSE(relative.isFinite(relative.motionCost(At(0.015).get(), At(0.185).get())));
+  EXPECT_THROW(DeformationWorkObjective(p_->si, p_->model, *p_->map, w, 0.0, static_cast<WorkScale>(7)),
+               std::invalid_argument);
+}
+
+TEST(Objectives, RelativeWorkDoesNotDependOnTheCostUnit) {
+  // The same scene with every sensitivity ×37: linear work scales by 37, relative work not at all.
+  const auto p = MakeProblem(testing::ThinWallScene(), RigidBodySpace::kTranslation3);
+  test::TestScene scaled_scene = testing::ThinWallScene();
+  auto grid = std::make_shared<grid::VoxelGrid<deform::DeformationVoxel>>(*scaled_scene.environment);
+  for (std::int64_t i = 0; i < grid->num_cells(); ++i) (*grid)[i].sensitivity *= 37.0f;
+  scaled_scene.environment = grid;
+  const auto q = MakeProblem(scaled_scene, RigidBodySpace::kTranslation3);
+  const DeformationWorkObjective linear_p(p->si, p->model, *p->map, 0.0);
+  const DeformationWorkObjective linear_q(q->si, q->model, *q->map, 0.0);
+  const DeformationWorkObjective relative_p(p->si, p->model, *p->map, 0.0, 0.0, WorkScale::kRelative);
+  const DeformationWorkObjective relative_q(q->si, q->model, *q->map, 0.0, 0.0, WorkScale::kRelative);
+  EXPECT_DOUBLE_EQ(relative_q.cost_unit(), 37.0 * relative_p.cost_unit());
+  ob::ScopedState<> a(p->si), b(p->si);
+  int climbs = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    a.random();
+    b.random();
+    const double lp = linear_p.motionCost(a.get(), b.get()).value();
+    const double rp = relative_p.motionCost(a.get(), b.get()).value();
+    EXPECT_DOUBLE_EQ(linear_q.motionCost(a.get(), b.get()).value(), 37.0 * lp) << trial;
+    EXPECT_DOUBLE_EQ(relative_q.motionCost(a.get(), b.get()).value(), rp) << trial;
+    EXPECT_EQ(std::isinf(lp), std::isinf(rp)) << trial;
+    climbs += std::isfinite(rp) && rp > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(climbs, 0);  // some random motions do climb into the slab
+}
+
 TEST_F(ObjectivesTest, WeightedEndsAndVariants) {
   const WeightedDeformationObjective length_only(p_->si, p_->model, *p_->map, 0.0);
   EXPECT_DOUBLE_EQ(length_only.motionCost(At(0.015).get(), At(0.080).get()).value(), Distance(0.015, 0.080));
@@ -107,9 +160,10 @@ TEST_F(ObjectivesTest, WeightedEndsAndVariants) {
 TEST_F(ObjectivesTest, InfeasibleIsInfiniteForEveryObjective) {
   const DeformationIntegralObjective integral(p_->si, p_->model, *p_->map);
   const DeformationWorkObjective work(p_->si, p_->model, *p_->map);
+  const DeformationWorkObjective relative(p_->si, p_->model, *p_->map, 1e-5, 0.0, WorkScale::kRelative);
   const WeightedDeformationObjective length_only(p_->si, p_->model, *p_->map, 0.0);
   const WeightedDeformationObjective swept(p_->si, p_->model, *p_->map, 0.5, PathCostVariant::kSweptOnce);
-  const ob::OptimizationObjective* all[] = {&integral, &work, &length_only, &swept};
+  const ob::OptimizationObjective* all[] = {&integral, &work, &relative, &length_only, &swept};
   for (const ob::OptimizationObjective* o : all) {
     SCOPED_TRACE(o->getDescription());
     const ob::Cost in_wall = o->stateCost(At(0.105).get());

@@ -57,44 +57,68 @@ class DeformationIntegralObjective final : public ompl::base::StateCostIntegralO
   std::shared_ptr<internal::MotionCostCache> cache_;  // motion costs by state values (FMT* asks again and again)
 };
 
+/// How DeformationWorkObjective measures the cost it climbs.
+enum class WorkScale {
+  kLinear,    ///< The state cost c itself (the cost model's units).
+  kRelative,  ///< ln(1 + c/u), u = model::SmallestPointCost: unit-free, climbs counted as ratios.
+};
+
 /// Mechanical work, the objective stock T-RRT and BiTRRT need.
 ///
-/// stateCost(s) = c(s). motionCost(a, b) = Σ_k max(c_{k+1} − c_k, 0) + w·si->distance(a, b):
-/// the positive cost increments between consecutive sub-states plus a small length weight w.
+/// With the scaled state cost g(s) (g = c for WorkScale::kLinear, g = ln(1 + c/u) for
+/// kRelative): stateCost(s) = g(s), motionCost(a, b) = Σ_k max(g_{k+1} − g_k, 0) + w·si->distance(a, b):
+/// the positive increments between consecutive sub-states plus a small length weight w.
 ///
 /// Why not the integral: OMPL 1.5.2's T-RRT transition test treats motionCost(near, new) as
 /// the uphill cost increment and accepts only Δ < T·ln 2; an integral is positive on every
 /// edge, so every extension looks uphill, the temperature never settles and T-RRT stalls
 /// (measured; docs/decisions.md). OMPL's MechanicalWorkOptimizationObjective uses the
 /// endpoints only, so a long edge over a ridge would cost nothing; this one interpolates.
+/// Why kRelative (Jaillet et al. 2010 normalise T-RRT's cost variations; OMPL does not): one
+/// global temperature serves every climb, and with linear costs a step into material that
+/// adds hundreds of points costs hundreds of times a point grazing it, so the grazes keep T
+/// far below the climb a deep goal needs. Ratios put both within a small factor and do not
+/// depend on the cost's unit (docs/decisions.md, "Stock T-RRT on the Panda").
 /// The cost is asymmetric (downhill is free): isSymmetric() is false, so RRT* rewiring does not
 /// reuse a → b costs for b → a.
 class DeformationWorkObjective final : public ompl::base::MechanicalWorkOptimizationObjective {
  public:
-  /// @param path_length_weight w >= 0 (OMPL's default 1e-5); @param resolution as above.
+  /// @param path_length_weight w >= 0 (OMPL's default 1e-5); @param resolution as above;
+  /// @param scale the scaled state cost g.
   /// @throws std::invalid_argument for a null si, an incompatible space, w < 0 or non-finite,
-  ///         or a bad resolution.
+  ///         a bad resolution or an invalid scale.
   DeformationWorkObjective(const ompl::base::SpaceInformationPtr& si, StateCostModel cost,
-                           double path_length_weight = 1e-5, double resolution = 0.0);
+                           double path_length_weight = 1e-5, double resolution = 0.0,
+                           WorkScale scale = WorkScale::kLinear);
   /// A rigid body: StateCostModel(model, map).
   DeformationWorkObjective(const ompl::base::SpaceInformationPtr& si,
                            std::shared_ptr<const deform::DeformationCostModel> model, const RigidBodyStateMap& map,
-                           double path_length_weight = 1e-5, double resolution = 0.0)
-      : DeformationWorkObjective(si, StateCostModel(std::move(model), map), path_length_weight, resolution) {}
+                           double path_length_weight = 1e-5, double resolution = 0.0,
+                           WorkScale scale = WorkScale::kLinear)
+      : DeformationWorkObjective(si, StateCostModel(std::move(model), map), path_length_weight, resolution, scale) {}
 
-  /// c(s), or infiniteCost() if s is infeasible.
+  /// g(s), or infiniteCost() if s is infeasible.
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
-  /// Interpolated positive cost increments along s1 → s2 plus w·distance.
+  /// Interpolated positive increments of g along s1 → s2 plus w·distance.
   ompl::base::Cost motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /// False: uphill and downhill motions cost differently.
   bool isSymmetric() const override { return false; }
 
   /// The sub-state generator.
   const MotionSampler& sampler() const { return sampler_; }
+  /// The scaled state cost.
+  WorkScale scale() const { return scale_; }
+  /// u of kRelative: model::SmallestPointCost of the cost model, or 1 when that is 0 (every
+  /// state then costs 0).
+  double cost_unit() const { return cost_unit_; }
 
  private:
+  double Scaled(double c) const;  // g(c); +inf stays +inf
+
   MotionSampler sampler_;
   std::shared_ptr<internal::MotionCostCache> cache_;  // motion costs by state values (FMT* asks again and again)
+  WorkScale scale_;
+  double cost_unit_;
 };
 
 /// The Pareto-weighted objective (1 − p)·length + p·deformation (thesis §3.2.3).

@@ -16,17 +16,18 @@ namespace pliant::ompl_bridge {
 
 /// Which optimization objective the problem installs.
 enum class ObjectiveKind {
-  kAuto,      ///< kWork for the T-RRT family (trrt, bitrrt, lbtrrt, gradienttrrt), kWeighted otherwise.
-  kWeighted,  ///< WeightedDeformationObjective: (1−p)·length + p·deformation.
-  kWork,      ///< DeformationWorkObjective (T-RRT compatible).
-  kIntegral,  ///< DeformationIntegralObjective (∫ c ds).
+  kAuto,          ///< kRelativeWork for the T-RRT family (trrt, bitrrt, lbtrrt, gradienttrrt), kWeighted otherwise.
+  kWeighted,      ///< WeightedDeformationObjective: (1−p)·length + p·deformation.
+  kWork,          ///< DeformationWorkObjective over the linear cost (T-RRT compatible).
+  kRelativeWork,  ///< DeformationWorkObjective over ln(1 + c/u) (WorkScale::kRelative): unit-free climbs.
+  kIntegral,      ///< DeformationIntegralObjective (∫ c ds).
   // OMPL.app's `[problem] objective` values: OMPL's stock objectives, blind to deformation.
   kLength,           ///< "length": ompl::base::PathLengthOptimizationObjective.
   kMaxMinClearance,  ///< "max min clearance": MaximizeMinClearanceObjective (the checker's clearance).
   kMechanicalWork,   ///< "mechanical work": MechanicalWorkOptimizationObjective (OMPL's, unit state cost).
 };
 
-/// "auto", "weighted", "work", "integral", and OMPL.app's "length", "max min clearance" and
+/// "auto", "weighted", "work", "relative_work", "integral", and OMPL.app's "length", "max min clearance" and
 /// "mechanical work" (also with underscores, as OMPL.app's CFGBenchmark spells them).
 /// @throws ArgumentError otherwise.
 ObjectiveKind ParseObjectiveKind(const std::string& name);
