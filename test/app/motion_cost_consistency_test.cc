@@ -32,6 +32,7 @@ struct Objective {
 const Objective kObjectives[] = {{ObjectiveKind::kWeighted, deform::PathCostVariant::kSweptOnce},
                                  {ObjectiveKind::kWeighted, deform::PathCostVariant::kPerState},
                                  {ObjectiveKind::kWork, deform::PathCostVariant::kSweptOnce},
+                                 {ObjectiveKind::kRelativeWork, deform::PathCostVariant::kSweptOnce},
                                  {ObjectiveKind::kIntegral, deform::PathCostVariant::kSweptOnce}};
 
 // Checks `motions` random motions of the problems' space (all problems share one scenario) and
@@ -105,7 +106,8 @@ TEST(MotionCostConsistency, RobotScenes) {
   for (const auto& [file, overrides] : scenes) {
     const io::RobotScenario scenario = io::LoadRobotScenario(file, overrides);
     std::vector<RobotProblem> problems;
-    for (const ObjectiveKind kind : {ObjectiveKind::kWeighted, ObjectiveKind::kWork, ObjectiveKind::kIntegral}) {
+    for (const ObjectiveKind kind :
+         {ObjectiveKind::kWeighted, ObjectiveKind::kWork, ObjectiveKind::kRelativeWork, ObjectiveKind::kIntegral}) {
       ProblemOptions options;
       options.objective = kind;
       problems.push_back(MakeRobotProblem(scenario, options));
