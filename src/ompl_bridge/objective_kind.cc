@@ -46,9 +46,11 @@ std::string ToString(ObjectiveKind kind) {
 
 ObjectiveKind ResolveObjective(ObjectiveKind kind, const std::string& planner_name) {
   if (kind != ObjectiveKind::kAuto) return kind;
-  const bool trrt_family = planner_name == "trrt" || planner_name == "bitrrt" || planner_name == "lbtrrt" ||
-                           planner_name == "gradienttrrt";
-  return trrt_family ? ObjectiveKind::kRelativeWork : ObjectiveKind::kWeighted;
+  // Stock T-RRT climbs into deep material only with ratios; BiTRRT, whose goal tree must leave
+  // the material, does worse with them (measured, docs/decisions.md): it keeps the linear work.
+  if (planner_name == "trrt") return ObjectiveKind::kRelativeWork;
+  const bool trrt_family = planner_name == "bitrrt" || planner_name == "lbtrrt" || planner_name == "gradienttrrt";
+  return trrt_family ? ObjectiveKind::kWork : ObjectiveKind::kWeighted;
 }
 
 ob::OptimizationObjectivePtr MakeDeformationObjective(ObjectiveKind kind, const ob::SpaceInformationPtr& si,

@@ -210,7 +210,7 @@ TEST_F(PandaSoftReach, GradientTrrtSolvesThroughTheSeam) {
   // GradienT-RRT plans for arms through the same cost-model seam as for rigid bodies: the Eq. 3.2
   // gradient of the arm (point Jacobians) pushes new states, q ⊕ v = q + v.
   const RobotProblem p = Make("gradienttrrt");
-  EXPECT_EQ(p.objective, ObjectiveKind::kRelativeWork);
+  EXPECT_EQ(p.objective, ObjectiveKind::kWork);
   ExpectSolves(p, "gradienttrrt", {{"goal_bias", "0.5"}});
   const auto* planner = p.setup->getPlanner()->as<GradientTrrtPlanner>();
   EXPECT_GT(planner->stats().iterations, 0);

@@ -27,7 +27,7 @@ TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
     EXPECT_EQ(ToString(ParseObjectiveKind(name)), name);
   PLIANT_EXPECT_INVALID_ARGUMENT(ParseObjectiveKind("best"), "best");
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "trrt"), ObjectiveKind::kRelativeWork);
-  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "bitrrt"), ObjectiveKind::kRelativeWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "bitrrt"), ObjectiveKind::kWork);
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kWork, "trrt"), ObjectiveKind::kWork);
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "rrtstar"), ObjectiveKind::kWeighted);
   EXPECT_EQ(ResolveObjective(ObjectiveKind::kIntegral, "trrt"), ObjectiveKind::kIntegral);

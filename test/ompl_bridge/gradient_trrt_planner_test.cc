@@ -43,7 +43,7 @@ DeformationProblem Problem(const std::string& file, const std::vector<std::strin
 /// Solves `problem` with the registry's "gradienttrrt" and re-validates the path.
 void ExpectSolvesAndValidates(const DeformationProblem& problem, const std::map<std::string, std::string>& params = {}) {
   og::SimpleSetup& ss = *problem.setup;
-  EXPECT_TRUE(problem.objective == ObjectiveKind::kRelativeWork || problem.objective == ObjectiveKind::kWork);
+  EXPECT_EQ(problem.objective, ObjectiveKind::kWork);
   ASSERT_NE(dynamic_cast<const DeformationWorkObjective*>(ss.getOptimizationObjective().get()), nullptr);
   const ob::PlannerPtr planner = PlannerRegistry::Default().Allocate("gradienttrrt", ss.getSpaceInformation(), params);
   ASSERT_NE(dynamic_cast<GradientTrrtPlanner*>(planner.get()), nullptr);
@@ -143,7 +143,7 @@ TEST(GradientTrrtPlannerTest, ParametersGoThroughTheRegistryAndAreChecked) {
   }
   PLIANT_EXPECT_INVALID_ARGUMENT(planner->as<GradientTrrtPlanner>()->setGradientStep(-0.5),
                                  "gradient_step must be finite and >= 0 (0 = auto), got -0.5");
-  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "gradienttrrt"), ObjectiveKind::kRelativeWork);
+  EXPECT_EQ(ResolveObjective(ObjectiveKind::kAuto, "gradienttrrt"), ObjectiveKind::kWork);
 }
 
 TEST(GradientTrrtPlannerTest, AutoRangeAndFrontierFollowTheSpaceExtent) {

@@ -78,7 +78,8 @@ enum class WorkScale {
 /// global temperature serves every climb, and with linear costs a step into material that
 /// adds hundreds of points costs hundreds of times a point grazing it, so the grazes keep T
 /// far below the climb a deep goal needs. Ratios put both within a small factor and do not
-/// depend on the cost's unit (docs/decisions.md, "Stock T-RRT on the Panda").
+/// depend on the cost's unit. BiTRRT, whose goal tree must leave the material, does better with
+/// kLinear (docs/decisions.md, "Stock T-RRT on the Panda: relative work").
 /// The cost is asymmetric (downhill is free): isSymmetric() is false, so RRT* rewiring does not
 /// reuse a → b costs for b → a.
 class DeformationWorkObjective final : public ompl::base::MechanicalWorkOptimizationObjective {

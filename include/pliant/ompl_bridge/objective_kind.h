@@ -16,7 +16,7 @@ namespace pliant::ompl_bridge {
 
 /// Which optimization objective the problem installs.
 enum class ObjectiveKind {
-  kAuto,          ///< kRelativeWork for the T-RRT family (trrt, bitrrt, lbtrrt, gradienttrrt), kWeighted otherwise.
+  kAuto,          ///< kRelativeWork for trrt, kWork for bitrrt, lbtrrt, gradienttrrt, kWeighted otherwise.
   kWeighted,      ///< WeightedDeformationObjective: (1−p)·length + p·deformation.
   kWork,          ///< DeformationWorkObjective over the linear cost (T-RRT compatible).
   kRelativeWork,  ///< DeformationWorkObjective over ln(1 + c/u) (WorkScale::kRelative): unit-free climbs.
