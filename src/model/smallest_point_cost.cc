@@ -12,32 +12,32 @@
 namespace pliant::model {
 namespace {
 
-using Material = std::pair<float, float>;  // (deformability, sensitivity): all Eq. 3.1 reads
+using MaterialKey = std::pair<float, float>;  // (deformability, sensitivity): all Eq. 3.1 reads
 
-void Insert(const deform::DeformationVoxel& v, std::set<Material>* materials) {
+void InsertMaterial(const deform::DeformationVoxel& v, std::set<MaterialKey>* materials) {
   materials->emplace(v.deformability, v.sensitivity);
 }
 
 }  // namespace
 
 double SmallestPointCost(const CostModel& model) {
-  std::set<Material> environment, body;
+  std::set<MaterialKey> environment, body;
   const deform::DeformationCostModel& first = model.environment_model();
   const deform::DeformationVoxel* previous = nullptr;  // grids are runs of one material: skip repeats
   for (const deform::DeformationVoxel& v : first.environment().values()) {
     if (previous == nullptr || v.deformability != previous->deformability || v.sensitivity != previous->sensitivity)
-      Insert(v, &environment);
+      InsertMaterial(v, &environment);
     previous = &v;
   }
-  Insert(first.out_of_bounds_voxel(), &environment);
+  InsertMaterial(first.out_of_bounds_voxel(), &environment);
   for (int b = 0; b < model.num_bodies(); ++b) {
     const deform::DeformationCostModel* m = model.body_model(b);
     if (m == nullptr) continue;
-    for (int i = 0; i < m->body().size(); ++i) Insert(m->body().material(i), &body);
+    for (int i = 0; i < m->body().size(); ++i) InsertMaterial(m->body().material(i), &body);
   }
   double smallest = 0.0;
-  for (const Material& e : environment) {
-    for (const Material& r : body) {
+  for (const MaterialKey& e : environment) {
+    for (const MaterialKey& r : body) {
       const std::optional<double> c = deform::PairCost({e.first, e.second, 0u}, {r.first, r.second, 0u});
       if (c && *c > 0.0 && (smallest == 0.0 || *c < smallest)) smallest = *c;
     }
