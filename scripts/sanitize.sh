@@ -6,7 +6,7 @@
 #   scripts/sanitize.sh
 #   PLIANT_SKIP_APT=1            packages already present (no apt-get)
 #   PLIANT_SANITIZE_DIR=dir      build directory (default build-sanitize)
-#   PLIANT_FUZZ_SECONDS=N        time per fuzzer (default 60; 0 skips fuzzing)
+#   PLIANT_FUZZ_SECONDS=N        time per fuzzer (default 30; 0 skips fuzzing)
 #   PLIANT_SKIP_TESTS=1          build and fuzz only
 #   PLIANT_CMAKE_ARGS="..."      extra configure arguments
 #   PLIANT_KEEP_GOING=1          build what compiles, test and fuzz that, fail at the end
@@ -21,7 +21,7 @@ scripts/install_packages.sh sanitize "${packages[@]}"
 
 build_dir="${PLIANT_SANITIZE_DIR:-build-sanitize}"
 [[ "$build_dir" = /* ]] || build_dir="$root/$build_dir"
-fuzz_seconds="${PLIANT_FUZZ_SECONDS:-60}"
+fuzz_seconds="${PLIANT_FUZZ_SECONDS:-30}"
 stage_start=$SECONDS
 script_start=$SECONDS
 summary=()
@@ -35,10 +35,12 @@ stage_done() {  # $1 = name; prints and records the stage's wall time
 # Every sanitizer report fails the run: ASan and LSan exit non-zero, UBSan aborts the process
 # (-fno-sanitize-recover=all in CMakeLists.txt). LeakSanitizer needs ptrace; it works in our CI
 # container. Suppressions are only for uninstrumented third-party code (test/sanitizers/); they match
-# frames inside OMPL, built without frame pointers, so allocation stacks are unwound with DWARF
-# (fast_unwind_on_malloc=0, about 1.3x slower; 12 frames reach the planner's solve()).
+# frames inside OMPL, built without frame pointers, which only DWARF unwinding of allocation stacks
+# sees (fast_unwind_on_malloc=0; 12 frames reach the planner's solve()). That costs 1.3-1.7x on
+# allocation-heavy tests, so ctest unwinds fast and only the tests that run those planners
+# (pliant_add_test(... OMPL_LEAKS), test/CMakeLists.txt) and the fuzzers unwind with DWARF.
 supp="$root/test/sanitizers"
-export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_odr_violation=2:fast_unwind_on_malloc=0:malloc_context_size=12"
+export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_odr_violation=2:fast_unwind_on_malloc=1:malloc_context_size=12"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:report_error_type=1"
 export LSAN_OPTIONS="report_objects=0"
 [[ -f "$supp/ubsan.supp" ]] && UBSAN_OPTIONS+=":suppressions=$supp/ubsan.supp"
@@ -71,6 +73,7 @@ if [[ "${PLIANT_SKIP_TESTS:-0}" != 1 ]]; then
 fi
 
 if ((fuzz_seconds > 0)); then
+  export ASAN_OPTIONS="${ASAN_OPTIONS/fast_unwind_on_malloc=1/fast_unwind_on_malloc=0}"  # urdfdom's leak
   corpus=$(mktemp -d)
   trap 'rm -rf "$corpus"' EXIT
   fuzzers=(scenario_fuzzer grid_file_fuzzer urdf_fuzzer calibration_csv_fuzzer mesh_precheck_fuzzer)

@@ -3,14 +3,21 @@ include(GoogleTest)
 
 configure_file(support/test_data.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/pliant_test/test_data.h @ONLY)
 
-# pliant_add_test(NAME source.cc [LIBS lib...]): one gtest executable per test file.
+# pliant_add_test(NAME source.cc [OMPL_LEAKS] [LIBS lib...]): one gtest executable per test file.
+# OMPL_LEAKS: it runs an OMPL planner whose leaks test/sanitizers/lsan.supp suppresses; those
+# entries match frames inside OMPL (no frame pointers), so under the sanitizers its allocation
+# stacks are unwound with DWARF (scripts/sanitize.sh unwinds the others fast).
 function(pliant_add_test name source)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "OMPL_LEAKS" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/test ${PROJECT_BINARY_DIR}/test/generated)
   target_link_libraries(${name} PRIVATE pliant::pliant GTest::gtest GTest::gtest_main ${ARG_LIBS})
   pliant_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+  set(properties LABELS ${name})
+  if(ARG_OMPL_LEAKS AND PLIANT_SANITIZE)
+    list(APPEND properties ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(core)

@@ -12,5 +12,6 @@
 #include <pliant/model/rigid_body_pose_map.h>
 #include <pliant/model/rigid_body_space.h>
 #include <pliant/model/shape_mesh.h>
+#include <pliant/model/smallest_point_cost.h>
 #include <pliant/model/triangle_mesh.h>
 #include <pliant/model/voxelize.h>

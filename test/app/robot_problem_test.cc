@@ -163,7 +163,14 @@ void ExpectSolves(const RobotProblem& p, const std::string& planner,
   og::SimpleSetup& setup = *p.setup;
   setup.setPlanner(PlannerRegistry::Default().Allocate(planner, setup.getSpaceInformation(), params));
   setup.setup();
+  // Seeded and stopping at the first exact solution, so the limit only has to outlast the
+  // slowest build: sanitizer builds under a loaded CI machine took over 60 s for what Release
+  // does in 2.
+#ifdef PLIANT_SANITIZE
+  const ob::PlannerStatus status = setup.solve(300.0);
+#else
   const ob::PlannerStatus status = setup.solve(60.0);
+#endif
   ob::PlannerData data(setup.getSpaceInformation());
   setup.getPlanner()->getPlannerData(data);
   ASSERT_TRUE(setup.haveExactSolutionPath())

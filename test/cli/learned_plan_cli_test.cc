@@ -29,9 +29,10 @@ const std::string kProbe = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe
 // The probe that fits the 1 cm gaps (as pliant_cli_test's contract check): the shipped one makes
 // entering a gap a narrow passage.
 const std::string kNarrowProbe = " -D pliant.probe:radius=0.0025 -D pliant.body.cylinder.probe:radius=0.0025";
-// Sanitizer builds plan about 10x slower: 10x the time for the same search.
+// RRT* under the worst case goes around from 0.4 s on (seeds 1, 4-7); sanitizer builds plan about
+// 10x slower, so 4 s there.
 #ifdef PLIANT_SANITIZE
-const std::string kPlanTime = "10";
+const std::string kPlanTime = "4";
 #else
 const std::string kPlanTime = "1";
 #endif

@@ -114,7 +114,8 @@ TEST(BenchmarkConfigErrors, LearnedObjectiveKeysNeedEachOtherAndTheWeightedObjec
        "objective"},
   };
   for (const auto& [lines, message] : cases) {
-    const std::string m = ErrorOf([&] { Parse(Config("", lines)); });
+    const std::string& config_lines = lines;  // C++17 lambdas cannot capture a structured binding
+    const std::string m = ErrorOf([&] { Parse(Config("", config_lines)); });
     EXPECT_NE(m.find(message), std::string::npos) << lines << "\n" << m;
   }
 }

@@ -8,13 +8,14 @@ foreach(name
     deformation_objectives_test
     learned_deformation_objective_test
     motion_cost_cache_test
-    planner_registry_test
     stock_planners_test
     route_test
     threads_test
     deformation_astar_planner_test)
   pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
 endforeach()
+# Allocates and solves with every registered planner (LazyPRM*, SST, SORRT* leak in OMPL 1.5.2).
+pliant_add_test(ompl_bridge_planner_registry_test planner_registry_test.cc OMPL_LEAKS LIBS pliant::ompl)
 
 # GradienT-RRT planner.
 pliant_add_test(ompl_bridge_gradient_trrt_planner_test gradient_trrt_planner_test.cc LIBS pliant::app)
@@ -24,13 +25,13 @@ pliant_add_test(ompl_bridge_joint_space_test joint_space_test.cc LIBS pliant::om
 
 # The deformable OMPL.app Easy variant: paths trade deformation for length as p falls (shared
 # data; skips when absent).
-pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc LIBS pliant::app)
+pliant_add_test(ompl_bridge_easy_soft_wall_test easy_soft_wall_test.cc OMPL_LEAKS LIBS pliant::app)
 
 # Exact rigid checks of articulated robots (self-collision, rigid shapes) through the checker.
 pliant_add_test(ompl_bridge_robot_validity_test robot_validity_test.cc LIBS pliant::app)
 
 # The simulator as OMPL's control seam (reads the peg_in_hole scenario through pliant::io).
-pliant_add_test(ompl_bridge_contact_state_propagator_test contact_state_propagator_test.cc LIBS pliant::app)
+pliant_add_test(ompl_bridge_contact_state_propagator_test contact_state_propagator_test.cc OMPL_LEAKS LIBS pliant::app)
 
 # Probe insertion (thesis ch. 4): goal region, puncture validity and path-dependent motion
 # validation on a synthetic slab-and-block scene; the planner also on probe_insertion.cfg.
