@@ -25,3 +25,4 @@
 #include <pliant/ompl_bridge/state_cost_model.h>
 #include <pliant/ompl_bridge/state_map.h>
 #include <pliant/ompl_bridge/surface_store.h>
+#include <pliant/ompl_bridge/weighted_real_vector_state_space.h>

@@ -4,6 +4,7 @@
 #include <pliant/app/robot_problem.h>
 
 #include <optional>
+#include <utility>
 
 #include <pliant/io/scenario_assets.h>
 #include <pliant/ompl_bridge/planning_query.h>
@@ -37,8 +38,11 @@ RobotProblem MakeRobotProblem(const io::RobotScenario& scenario, const ProblemOp
   problem.map = std::make_shared<const ompl_bridge::JointStateMap>(*problem.tree);
   problem.objective = ompl_bridge::ResolveObjective(options.objective, options.planner_name);
 
-  ompl_bridge::PlanningQuery query(scenario.source, ompl_bridge::MakeJointStateSpace(*problem.tree),
-                                   problem.checked(), problem.cost());
+  ompl::base::StateSpacePtr space =
+      scenario.robot.joint_weight == io::JointWeight::kReach
+          ? ompl_bridge::MakeJointStateSpace(*problem.tree, ompl_bridge::ReachJointWeights(problem.model->lever_arms()))
+          : ompl_bridge::MakeJointStateSpace(*problem.tree);
+  ompl_bridge::PlanningQuery query(scenario.source, std::move(space), problem.checked(), problem.cost());
   query.start = scenario.start_q;
   query.goal = scenario.goal_q;
   query.threshold = scenario.threshold;

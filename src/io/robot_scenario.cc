@@ -94,6 +94,8 @@ void ReadRobotSection(const IniSection& s, const fs::path& file_dir, RobotSectio
   if (const IniEntry* e = s.Find("rigid_environment"))
     robot->rigid_environment =
         e->AsChoice({"exact", "voxel"}) == 0 ? RigidEnvironment::kExact : RigidEnvironment::kVoxel;
+  if (const IniEntry* e = s.Find("joint_weight"))
+    robot->joint_weight = e->AsChoice({"none", "auto"}) == 0 ? JointWeight::kNone : JointWeight::kReach;
   s.CheckAllConsumed();
 }
 

@@ -23,8 +23,9 @@ target_sources(pliant_ompl PRIVATE deformation_astar_planner.cc)
 # GradienT-RRT planner.
 target_sources(pliant_ompl PRIVATE gradient_trrt_planner.cc)
 
-# Joint space of a kinematic tree (R^n with joint limits, SO(2) for continuous joints).
-target_sources(pliant_ompl PRIVATE joint_space.cc)
+# Joint space of a kinematic tree (R^n with joint limits, SO(2) for continuous joints), and its
+# reach-weighted distance.
+target_sources(pliant_ompl PRIVATE joint_space.cc weighted_real_vector_state_space.cc)
 
 # Swept-once objective over a learned sensitivity ensemble (mean, worst case, CVaR).
 target_sources(pliant_ompl PRIVATE learned_deformation_objective.cc)

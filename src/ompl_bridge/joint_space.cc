@@ -3,7 +3,9 @@
 /// Implementation of joint_space.h.
 #include <pliant/ompl_bridge/joint_space.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -11,6 +13,7 @@
 #include <ompl/base/spaces/SO2StateSpace.h>
 
 #include <pliant/core/error.h>
+#include <pliant/ompl_bridge/weighted_real_vector_state_space.h>
 
 namespace pliant::ompl_bridge {
 namespace ob = ompl::base;
@@ -30,16 +33,30 @@ bool IsContinuous(const model::KinematicTree& tree, int k) {
   return tree.joint(tree.position_joint(k)).type == model::JointType::kContinuous;
 }
 
-}  // namespace
-
-ob::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree) {
+// The joint space; `weights` empty: OMPL's Euclidean distance, else one weight per coordinate.
+ob::StateSpacePtr BuildJointStateSpace(const model::KinematicTree& tree, const std::vector<double>& weights) {
   const JointStateMap map(tree);  // validates and fixes the layout
   const int n = tree.num_positions();
+  const bool weighted = !weights.empty();
+  PLIANT_THROW_UNLESS(!weighted || static_cast<int>(weights.size()) == n,
+                      "MakeJointStateSpace: " << weights.size() << " weights for the " << n << " coordinates of '"
+                                              << tree.name() << "'");
+  for (std::size_t k = 0; k < weights.size(); ++k)
+    PLIANT_THROW_UNLESS(std::isfinite(weights[k]) && weights[k] > 0.0,
+                        "MakeJointStateSpace: weight " << k << " ('"
+                                                       << tree.joint(tree.position_joint(static_cast<int>(k))).name
+                                                       << "') must be finite and > 0, got " << weights[k]);
   int num_real = 0;
-  for (int k = 0; k < n; ++k) num_real += map.is_continuous(k) ? 0 : 1;
+  std::vector<double> real_weights;
+  for (int k = 0; k < n; ++k) {
+    if (map.is_continuous(k)) continue;
+    ++num_real;
+    if (weighted) real_weights.push_back(weights[static_cast<std::size_t>(k)]);
+  }
   std::shared_ptr<ob::RealVectorStateSpace> real;
   if (num_real > 0) {
-    real = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(num_real));
+    real = weighted ? std::make_shared<WeightedRealVectorStateSpace>(std::move(real_weights))
+                    : std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(num_real));
     ob::RealVectorBounds bounds(static_cast<unsigned>(num_real));
     for (int k = 0, r = 0; k < n; ++k) {
       if (map.is_continuous(k)) continue;
@@ -59,10 +76,35 @@ ob::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree) {
     if (!map.is_continuous(k)) continue;
     auto so2 = std::make_shared<ob::SO2StateSpace>();
     so2->setName(tree.joint(tree.position_joint(k)).name);
-    compound->addSubspace(so2, 1.0);
+    compound->addSubspace(so2, weighted ? weights[static_cast<std::size_t>(k)] : 1.0);
   }
   compound->lock();
   return compound;
+}
+
+}  // namespace
+
+ob::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree) { return BuildJointStateSpace(tree, {}); }
+
+ob::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree, const std::vector<double>& weights) {
+  PLIANT_THROW_UNLESS(!weights.empty(), "MakeJointStateSpace: no weights for the "
+                                            << tree.num_positions() << " coordinates of '" << tree.name() << "'");
+  return BuildJointStateSpace(tree, weights);
+}
+
+std::vector<double> ReachJointWeights(const std::vector<double>& lever_arms) {
+  PLIANT_THROW_UNLESS(!lever_arms.empty(), "ReachJointWeights: lever_arms is empty");
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < lever_arms.size(); ++k) {
+    PLIANT_THROW_UNLESS(std::isfinite(lever_arms[k]) && lever_arms[k] >= 0.0,
+                        "ReachJointWeights: lever_arms[" << k << "] must be finite and >= 0, got " << lever_arms[k]);
+    if (lever_arms[k] > 0.0) smallest = std::min(smallest, lever_arms[k]);
+  }
+  if (!std::isfinite(smallest)) smallest = 1.0;
+  std::vector<double> weights = lever_arms;
+  for (double& w : weights)
+    if (w == 0.0) w = smallest;
+  return weights;
 }
 
 JointStateMap::JointStateMap(const model::KinematicTree& tree) {

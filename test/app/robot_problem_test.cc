@@ -2,8 +2,9 @@
 /// @file
 /// The Panda soft-reach robot scenario through the articulated OMPL seams: the goal has
 /// positive deformation cost (no deformation-free path exists), the lever-arm bound of the
-/// motion validator holds, the exact self-collision and table checks accept the start and goal
-/// and reject a folded arm, and stock RRTConnect and T-RRT solve it with re-validated paths.
+/// motion validator holds (and bounds the reach-weighted metric of `joint_weight = auto`), the
+/// exact self-collision and table checks accept the start and goal and reject a folded arm, and
+/// stock RRTConnect and T-RRT solve it with re-validated paths.
 /// Needs the shared example-robot-data (PLIANT_SHARED_DATA_DIR); skips when absent.
 #include <pliant/app/robot_problem.h>
 
@@ -156,6 +157,49 @@ TEST_F(PandaSoftReach, LeverArmBoundHoldsOnRandomShortMotions) {
     }
     EXPECT_LE(moved, sampler.DisplacementBound(a.get(), b.get()) + 1e-12) << "trial " << trial;
   }
+}
+
+// `joint_weight = auto`: the distance is Euclidean in coordinates scaled by the lever arms r_k,
+// so d <= Σ_k r_k·|Δq_k| (the bound on any body point's displacement) <= sqrt(8)·d, and OMPL's
+// extent (from which T-RRT takes its range) is the scaled joint box's diagonal.
+TEST_F(PandaSoftReach, ReachWeightedDistanceBoundsPointMotion) {
+  const RobotProblem p = Make("trrt", {"pliant.robot:joint_weight=auto"});
+  const RobotProblem plain = Make("trrt");
+  const ob::SpaceInformationPtr& si = p.setup->getSpaceInformation();
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  const std::vector<double>& arms = p.model->lever_arms();
+  double extent = 0.0;
+  for (int k = 0; k < 8; ++k) extent += std::pow(arms[k] * (p.tree->upper_limits()[k] - p.tree->lower_limits()[k]), 2);
+  extent = std::sqrt(extent);
+  EXPECT_NEAR(space->getMaximumExtent(), extent, 1e-9 * extent);
+  EXPECT_NE(space->getMaximumExtent(), plain.setup->getStateSpace()->getMaximumExtent());
+  const MotionSampler sampler(si.get(), StateCostModel(p.model, p.map));
+  ob::ScopedState<> a(si), b(si);
+  model::KinematicData da(*p.tree), db(*p.tree);
+  double tightest = 0.0;  // largest ratio of a point's displacement to the distance
+  for (int trial = 0; trial < 200; ++trial) {
+    a.random();
+    b.random();
+    if (trial % 2 == 0) space->interpolate(a.get(), b.get(), 0.02, b.get());  // short and long motions
+    const double d = si->distance(a.get(), b.get());
+    const double bound = sampler.DisplacementBound(a.get(), b.get());
+    EXPECT_LE(d, bound * (1.0 + 1e-12)) << "trial " << trial;
+    EXPECT_LE(bound, std::sqrt(8.0) * d * (1.0 + 1e-12)) << "trial " << trial;
+    const Eigen::VectorXd qa = p.map->ToConfiguration(a.get()), qb = p.map->ToConfiguration(b.get());
+    model::ForwardKinematics(*p.tree, qa, &da);
+    model::ForwardKinematics(*p.tree, qb, &db);
+    double moved = 0.0;
+    for (int l = 0; l < p.tree->num_links(); ++l) {
+      const deform::DeformationCostModel* m = p.model->link_model(l);
+      if (m == nullptr) continue;
+      for (int i = 0; i < m->body().size(); ++i)
+        moved = std::max(moved, (db.X_WL[l] * m->body().point(i) - da.X_WL[l] * m->body().point(i)).norm());
+    }
+    EXPECT_LE(moved, bound + 1e-12) << "trial " << trial;
+    tightest = std::max(tightest, moved / d);
+  }
+  EXPECT_GT(tightest, 0.5);  // the distance measures point motion, not a small multiple of it
+  EXPECT_LE(tightest, std::sqrt(8.0));
 }
 
 void ExpectSolves(const RobotProblem& p, const std::string& planner,

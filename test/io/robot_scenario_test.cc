@@ -74,6 +74,7 @@ TEST(RobotScenario, ExactRigidChecksAreTheDefault) {
   EXPECT_TRUE(s.robot.self_collision);
   EXPECT_TRUE(s.robot.self_collision_ignore.empty());
   EXPECT_EQ(s.robot.rigid_environment, RigidEnvironment::kExact);
+  EXPECT_EQ(s.robot.joint_weight, JointWeight::kNone);  // OMPL's Euclidean joint distance
   // The rigid wall is a mesh (12 triangles), not grid cells; the foam stays in the grid.
   EXPECT_EQ(BuildRigidEnvironmentMesh(s).num_triangles(), 12u);
   const auto grid = BuildRobotEnvironment(s);
@@ -95,6 +96,9 @@ TEST(RobotScenario, ReadsThePairListAndVoxelMode) {
   EXPECT_EQ(s.robot.rigid_environment, RigidEnvironment::kVoxel);
   EXPECT_EQ(BuildRigidEnvironmentMesh(s).num_triangles(), 0u);
   EXPECT_NO_THROW(LoadScenarioRobot(s));
+  EXPECT_EQ(LoadRobotScenario(Write("reach", "joint_weight = auto\n")).robot.joint_weight, JointWeight::kReach);
+  EXPECT_EQ(LoadRobotScenario(Write("defaults", ""), {"pliant.robot:joint_weight=none"}).robot.joint_weight,
+            JointWeight::kNone);
 }
 
 TEST(RobotScenario, LinkCollisionMeshesSkipDeformableLinks) {
@@ -133,6 +137,14 @@ TEST(RobotScenario, RejectsBadSelfCollisionKeys) {
   EXPECT_NE(
       ConfigErrorOf([&] { LoadRobotScenario(mode); }).find(mode + ":7: [pliant.robot] rigid_environment = 'fast'"),
       std::string::npos);
+  for (const char* value : {"1", "reach", "AUTO"}) {
+    const std::string weight = Write("weight", std::string("joint_weight = ") + value + "\n");
+    EXPECT_NE(ConfigErrorOf([&] {
+                LoadRobotScenario(weight);
+              }).find(weight + ":7: [pliant.robot] joint_weight = '" + value + "': expected one of: none, auto"),
+              std::string::npos)
+        << value;
+  }
 }
 
 TEST(RobotScenario, UnknownLinkInThePairListNamesFileLineKeyAndValue) {

@@ -2,7 +2,9 @@
 /// @file
 /// Tests of MakeJointStateSpace and JointStateMap: bounds from joint limits, an SO(2)
 /// component per continuous joint (wrap-around distance and interpolation), q round trips,
-/// sampling within limits, compatibility checks, and a stock planner solving in the space.
+/// sampling within limits, compatibility checks, a stock planner solving in the space, and the
+/// weighted metric (Euclidean in scaled coordinates, the matching extent, OMPL's sanity checks,
+/// bad weights).
 #include <pliant/ompl_bridge/joint_space.h>
 
 #include <cmath>
@@ -18,6 +20,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <pliant/model/forward_kinematics.h>
+#include <pliant/ompl_bridge/weighted_real_vector_state_space.h>
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
@@ -128,6 +131,59 @@ TEST(JointStateMap, RejectsSpacesOfAnotherLayoutAndTreesWithoutCoordinates) {
   b.AddLink("only");
   PLIANT_EXPECT_INVALID_ARGUMENT(JointStateMap(b.Build()), "tree 'rigid' has no moving joints");
   PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(b.Build()), "has no moving joints");
+}
+
+TEST(MakeJointStateSpace, WeightedSpaceScalesEachCoordinate) {
+  const model::KinematicTree tree = test::MakeTestArm();  // q = (yaw, pitch, slide, spin: continuous)
+  const std::vector<double> w{0.9, 0.6, 1.0, 0.2};
+  const ob::StateSpacePtr space = MakeJointStateSpace(tree, w);
+  const JointStateMap map(tree);
+  map.CheckCompatible(*space);  // same layout as the unweighted space
+  const auto* compound = space->as<ob::CompoundStateSpace>();
+  const auto* real = dynamic_cast<const WeightedRealVectorStateSpace*>(compound->getSubspace(0).get());
+  ASSERT_NE(real, nullptr);
+  EXPECT_EQ(real->weights(), (std::vector<double>{0.9, 0.6, 1.0}));
+  EXPECT_EQ(real->getBounds().low, (std::vector<double>{-2.0, -1.0, 0.0}));
+  EXPECT_EQ(compound->getSubspaceWeight(1), 0.2);
+  // Extent: the scaled box's diagonal over the bounded coordinates, plus w·π for the SO(2) one.
+  EXPECT_NEAR(space->getMaximumExtent(), std::hypot(0.9 * 4.0, 0.6 * 2.5, 1.0 * 0.05) + 0.2 * kPi, 1e-12);
+  ob::ScopedState<> a(space), b(space), mid(space);
+  map.FromConfiguration(Eigen::Vector4d(0.1, 0.2, 0.03, 3.0), a.get());
+  map.FromConfiguration(Eigen::Vector4d(-0.4, 0.5, 0.01, -3.0), b.get());
+  // The continuous coordinate takes the short arc across ±π.
+  const double d = std::hypot(0.9 * 0.5, 0.6 * 0.3, 1.0 * 0.02) + 0.2 * (2 * kPi - 6.0);
+  EXPECT_NEAR(space->distance(a.get(), b.get()), d, 1e-12);
+  EXPECT_NEAR(space->distance(b.get(), a.get()), d, 1e-12);
+  space->interpolate(a.get(), b.get(), 0.25, mid.get());  // interpolation is unchanged (linear per coordinate)
+  EXPECT_NEAR(space->distance(a.get(), mid.get()), 0.25 * d, 1e-12);
+  EXPECT_NEAR(map.ToConfiguration(mid.get())[0], 0.1 - 0.25 * 0.5, 1e-12);
+  // OMPL's own checks of a state space (distance, interpolation, bounds) pass.
+  ompl::RNG::setSeed(11);
+  space->setup();
+  EXPECT_NO_THROW(space->sanityChecks());
+  // Without continuous joints the space is the weighted R^n itself.
+  const ob::StateSpacePtr bounded = MakeJointStateSpace(BoundedArm(), {2.0, 1.0});
+  ASSERT_NE(dynamic_cast<const WeightedRealVectorStateSpace*>(bounded.get()), nullptr);
+  EXPECT_NEAR(bounded->getMaximumExtent(), std::hypot(2.0 * 3.0, 1.0 * 0.5), 1e-12);
+}
+
+TEST(MakeJointStateSpace, RejectsBadWeights) {
+  const model::KinematicTree tree = test::MakeTestArm();
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(tree, {}), "no weights for the 4 coordinates");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(tree, {1.0, 1.0}), "2 weights for the 4 coordinates");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(tree, {1.0, 0.0, 1.0, 1.0}), "weight 1 ('j_pitch') must be");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(tree, {1.0, 1.0, 1.0, -2.0}), "weight 3 ('j_spin')");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeJointStateSpace(tree, {std::nan(""), 1.0, 1.0, 1.0}), "weight 0");
+  PLIANT_EXPECT_INVALID_ARGUMENT(WeightedRealVectorStateSpace({1.0, INFINITY}), "weights[1] must be finite and > 0");
+  PLIANT_EXPECT_INVALID_ARGUMENT(WeightedRealVectorStateSpace({}), "weights is empty");
+}
+
+TEST(ReachJointWeights, KeepsLeverArmsAndRaisesZerosToTheSmallest) {
+  EXPECT_EQ(ReachJointWeights({1.2, 0.0, 0.3, 2.0}), (std::vector<double>{1.2, 0.3, 0.3, 2.0}));
+  EXPECT_EQ(ReachJointWeights({0.0, 0.0}), (std::vector<double>{1.0, 1.0}));
+  PLIANT_EXPECT_INVALID_ARGUMENT(ReachJointWeights({}), "lever_arms is empty");
+  PLIANT_EXPECT_INVALID_ARGUMENT(ReachJointWeights({1.0, -0.1}), "lever_arms[1] must be finite and >= 0");
+  PLIANT_EXPECT_INVALID_ARGUMENT(ReachJointWeights({std::nan("")}), "lever_arms[0]");
 }
 
 TEST(MakeJointStateSpace, RRTConnectPlansAroundAnObstacleInJointSpace) {

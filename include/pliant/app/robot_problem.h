@@ -46,7 +46,9 @@ struct RobotProblem {
   std::string ExplainInvalid(const Eigen::VectorXd& q) const;
 };
 
-/// Loads the robot's assets and builds the problem. Under `rigid_environment = exact` the rigid
+/// Loads the robot's assets and builds the problem. The joint space is
+/// ompl_bridge::MakeJointStateSpace, weighed by ompl_bridge::ReachJointWeights of the model's
+/// lever arms under `joint_weight = auto`. Under `rigid_environment = exact` the rigid
 /// shapes are meshed and left out of the grid; the rigid links' collision meshes are checked
 /// against them and, with `self_collision`, against each other, by the validity checker through
 /// a collision::HybridCostModel (options.rigid_check is for mesh scenarios and not used here).

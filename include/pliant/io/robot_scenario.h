@@ -40,6 +40,16 @@ enum class RigidEnvironment {
   kVoxel,
 };
 
+/// How a robot scenario's joint space measures distance (`joint_weight`).
+enum class JointWeight {
+  /// `none`: OMPL's Euclidean distance over the joint coordinates (radians and metres alike).
+  /// The default.
+  kNone,
+  /// `auto`: each coordinate scaled by its lever arm (ompl_bridge::ReachJointWeights), so a
+  /// unit of distance moves no body point more than sqrt(n) units of length.
+  kReach,
+};
+
 /// `[pliant.robot]`: the arm.
 struct RobotSection {
   std::string urdf;                        ///< Absolute URDF path (resolved against data_dir).
@@ -56,6 +66,8 @@ struct RobotSection {
   std::optional<IniEntry> self_collision_ignore_entry;
   /// `rigid_environment = exact | voxel` (default exact).
   RigidEnvironment rigid_environment = RigidEnvironment::kExact;
+  /// `joint_weight = none | auto` (default none).
+  JointWeight joint_weight = JointWeight::kNone;
 };
 
 /// A shape rigidly attached to a link (`[pliant.tool.box.NAME]`, `[pliant.tool.cylinder.NAME]`):

@@ -26,6 +26,23 @@ namespace pliant::ompl_bridge {
 /// low < high). @throws std::invalid_argument if the tree has no coordinates.
 ompl::base::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree);
 
+/// The joint space of `tree` with the same layout, bounds and interpolation, its coordinates
+/// weighed by `weights`: the R^m component is a WeightedRealVectorStateSpace (Euclidean in
+/// coordinates scaled by the bounded coordinates' weights), each SO(2) component has its
+/// coordinate's weight as compound weight (OMPL adds component distances and extents). With
+/// `weights` = ReachJointWeights(model) a unit of distance moves no body point more than
+/// sqrt(n) units of length (the reach-weighted metric, `[pliant.robot] joint_weight = auto`).
+/// @throws std::invalid_argument if the tree has no coordinates, `weights` does not have one
+///         entry per coordinate, or a weight is not finite and > 0.
+ompl::base::StateSpacePtr MakeJointStateSpace(const model::KinematicTree& tree, const std::vector<double>& weights);
+
+/// Per-coordinate weights from lever arms r_k (model::ArticulatedCostModel::lever_arms(): the
+/// bound on how far a body point moves per unit of q_k): r_k itself where positive; a
+/// coordinate that moves no body point (r_k = 0) gets the smallest positive r (1 if none), so
+/// the distance still tells its values apart and the goal tolerance still constrains it.
+/// @throws std::invalid_argument if `lever_arms` is empty or has a negative or non-finite entry.
+std::vector<double> ReachJointWeights(const std::vector<double>& lever_arms);
+
 /// Converts states of MakeJointStateSpace(tree) to q and back. Immutable; thread-safe.
 class JointStateMap final : public StateMap {
  public:
