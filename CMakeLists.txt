@@ -8,7 +8,7 @@ option(PLIANT_BUILD_EXAMPLES "Build the examples" ${PLIANT_IS_TOP_LEVEL})
 option(PLIANT_WITH_OMPL "Build pliant::ompl, pliant::io and the pliant tool" ON)
 option(PLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLIANT_BUILD_FUZZERS "Build libFuzzer targets for our file readers (clang; implies ASan+UBSan)" OFF)
-option(PLIANT_UNITY_LIBRARIES "Unity-build pliant_io, pliant_ompl, pliant_app and the pliant tool (scripts/sanitize.sh)" OFF)
+option(PLIANT_UNITY_LIBRARIES "Unity-build the libraries and the pliant tool (scripts/sanitize.sh)" OFF)
 set(PLIANT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party data (OMPL.app problems, robot URDFs) used by optional tests; they skip when absent")
 
@@ -117,7 +117,10 @@ if(PLIANT_WITH_OMPL)
   list(APPEND PLIANT_EXPORTED_TARGETS pliant_collision pliant_io pliant_ompl pliant_ompl_dep pliant_app)
   add_subdirectory(src/cli)
   if(PLIANT_UNITY_LIBRARIES)  # far less instrumented template code to compile in sanitizer builds
-    set_target_properties(pliant_io pliant_ompl pliant_app pliant_cli PROPERTIES UNITY_BUILD ON)
+    set_target_properties(pliant_core pliant_learning pliant_collision pliant_io pliant_ompl pliant_app pliant_cli
+                          PROPERTIES UNITY_BUILD ON)
+    # Its target("avx2") functions stay in a translation unit of their own.
+    set_source_files_properties(src/deform/state_cost_kernel_avx2.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
   endif()
 endif()
 
