@@ -48,7 +48,10 @@ Subcommand AddPlan(CLI::App& app, PlanOptions& plan, const std::string& argv0) {
   cmd->add_option("--planner", plan.planner, "Planner name (see `pliant planners`)")->capture_default_str();
   cmd->add_option("--param", plan.params, "Planner parameter KEY=VALUE (repeatable)");
   cmd->add_option("--define,-D", plan.defines, "Scenario override SECTION:KEY=VALUE (repeatable)");
-  cmd->add_option("--objective", plan.objective, "auto | weighted | work | relative_work | integral | length | max_min_clearance | mechanical_work (OMPL's)")->capture_default_str();
+  cmd->add_option(
+         "--objective", plan.objective,
+         "auto | weighted | work | relative_work | integral | length | max_min_clearance | mechanical_work (OMPL's)")
+      ->capture_default_str();
   cmd->add_option("--variant", plan.variant, "deformation term of the weighted objective: swept | per_state")
       ->capture_default_str();
   AddNumberOption(cmd, "--p", plan.p, "Pareto weight p of (1-p)*length + p*deformation")

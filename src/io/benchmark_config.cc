@@ -28,9 +28,9 @@ std::string Join(const std::vector<std::string>& items) {
 
 const std::vector<std::string>& BenchmarkKeys() {
   static const std::vector<std::string> keys = {
-      "time_limit", "mem_limit",      "run_count",   "output",       "save_paths",           "simplify",
-      kScenarioKey, "pliant.objective", "pliant.p", "pliant.variant", "pliant.seed", "pliant.grace",
-      kSensitivitiesKey, "pliant.risk", "pliant.cvar_alpha"};
+      "time_limit",  "mem_limit",    "run_count",        "output",      "save_paths",
+      "simplify",    kScenarioKey,   "pliant.objective", "pliant.p",    "pliant.variant",
+      "pliant.seed", "pliant.grace", kSensitivitiesKey,  "pliant.risk", "pliant.cvar_alpha"};
   return keys;
 }
 

@@ -89,8 +89,9 @@ TEST(BenchmarkConfig, ReadsPliantKeys) {
 }
 
 TEST(BenchmarkConfig, ReadsTheLearnedObjectiveKeys) {
-  const BenchmarkConfig c = Parse(Config("", "pliant.sensitivities = learned/s.ens\npliant.risk = cvar\n"
-                                             "pliant.cvar_alpha = 0.25\n"));
+  const BenchmarkConfig c = Parse(Config("",
+                                         "pliant.sensitivities = learned/s.ens\npliant.risk = cvar\n"
+                                         "pliant.cvar_alpha = 0.25\n"));
   EXPECT_EQ(c.benchmark.sensitivities, "learned/s.ens") << "relative to the config's folder";
   EXPECT_EQ(c.benchmark.risk, "cvar");
   EXPECT_EQ(c.benchmark.cvar_alpha, 0.25);
