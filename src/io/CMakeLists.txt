@@ -5,6 +5,7 @@ add_library(pliant_io
   calibration_samples.cc
   csv_table.cc
   demonstration_file.cc  # issue 12: demonstrations as files
+  headed_text_reader.cc  # the line reader of the versioned text formats (.demo, .ens)
   velocity_samples.cc
   ini_file.cc
   input_file.cc

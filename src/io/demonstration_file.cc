@@ -18,34 +18,16 @@
 #include <pliant/io/atomic_file.h>
 #include <pliant/io/file_error.h>
 
+#include "headed_text_reader.h"
 #include "input_file.h"
 
 namespace pliant::io {
 namespace {
 
-constexpr const char* kMagic = "pliant-demonstration";
+constexpr const char* kDemonstrationMagic = "pliant-demonstration";
 
-[[noreturn]] void Fail(const std::string& name, int line, const std::string& problem, const std::string& key = "",
-                       const std::string& value = "") {
-  std::ostringstream out;
-  out << name << ':' << line << ": " << problem;
-  throw ConfigError(out.str(), ConfigLocation{name, line, "", key, value});
-}
-
-std::vector<std::string> Fields(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string f; in >> f;) out.push_back(f);
-  return out;
-}
-
-// What ParseDemonstration is working on: the file name and the line, for messages.
-struct Where {
-  const std::string& name;
-  int line;
-  [[noreturn]] void Fail(const std::string& problem, const std::string& key = "", const std::string& value = "") const {
-    io::Fail(name, line, problem, key, value);
-  }
+// The line ParseDemonstration is on, with the number readers its keys and poses share.
+struct Where : internal::TextLine {
   // A finite number; `what` names it ("key 'tolerance'", "pose field 3 (qx)").
   double Number(const std::string& text, const std::string& what, const std::string& key = "") const {
     double v = 0.0;
@@ -55,7 +37,7 @@ struct Where {
   }
   // `count` finite numbers separated by blanks.
   std::vector<double> Numbers(const std::string& text, std::size_t count, const std::string& key) const {
-    const std::vector<std::string> f = Fields(text);
+    const std::vector<std::string> f = internal::SplitFields(text);
     if (f.size() != count)
       Fail("key '" + key + "' value '" + text + "': expected " + std::to_string(count) + " numbers, got " +
                std::to_string(f.size()),
@@ -72,41 +54,12 @@ const char* const kPoseFieldNames[7] = {"x", "y", "z", "qx", "qy", "qz", "qw"};
 
 learning::Demonstration ParseDemonstration(const std::string& text, const std::string& name) {
   learning::Demonstration demo;
-  std::map<std::string, int> key_line;  // key -> line it was set on
-  std::istringstream in(text);
-  std::string raw;
-  int line = 0, first_pose_line = 0;
-  while (std::getline(in, raw)) {
-    ++line;
-    const Where at{name, line};
-    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 BOM
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-    if (line == 1) {
-      const std::vector<std::string> f = Fields(raw);
-      if (f.empty() || f[0] != kMagic)
-        at.Fail("not a demonstration file: the first line must be '" + std::string(kMagic) + " " +
-                std::to_string(kDemonstrationFormatVersion) + "'");
-      std::int64_t version = 0;
-      if (f.size() != 2 || core::ParseInteger(f[1], &version) != core::NumberStatus::kOk)
-        at.Fail("expected '" + std::string(kMagic) + " VERSION' with an integer version");
-      if (version != kDemonstrationFormatVersion)
-        at.Fail("unsupported demonstration format version " + f[1] + " (this reader reads version " +
-                std::to_string(kDemonstrationFormatVersion) + ")");
-      continue;
-    }
-    const std::string trimmed = internal::Trim(raw);
-    if (trimmed.empty() || trimmed[0] == '#') continue;
-    const std::size_t eq = trimmed.find('=');
-    if (eq != std::string::npos) {  // header line
-      const std::string key = internal::Trim(trimmed.substr(0, eq)), value = internal::Trim(trimmed.substr(eq + 1));
-      if (first_pose_line != 0)
-        at.Fail("header line '" + key + " = ...' after the poses (they start on line " +
-                    std::to_string(first_pose_line) + ")",
-                key, value);
-      if (key.empty()) at.Fail("a header line needs a key before '='");
-      const auto [it, inserted] = key_line.emplace(key, line);
-      if (!inserted)
-        at.Fail("duplicate key '" + key + "' (first on line " + std::to_string(it->second) + ")", key, value);
+  internal::HeadedTextReader reader(text, name,
+                                    {kDemonstrationMagic, kDemonstrationFormatVersion, "demonstration", "poses"});
+  while (reader.Next()) {
+    const Where at{reader.at()};
+    if (reader.is_header()) {
+      const std::string &key = reader.key(), &value = reader.value();
       const std::string prefix = "true_sensitivity.";
       if (key == "task_id") {
         if (value.empty() || value.find_first_of(" \t") != std::string::npos)
@@ -151,8 +104,7 @@ learning::Demonstration ParseDemonstration(const std::string& text, const std::s
       continue;
     }
     // Pose line.
-    if (first_pose_line == 0) first_pose_line = line;
-    const std::vector<std::string> f = Fields(trimmed);
+    const std::vector<std::string> f = internal::SplitFields(reader.row());
     if (f.size() != 7)
       at.Fail("expected a pose 'x y z qx qy qz qw' (7 numbers) or a 'key = value' header line, got " +
               std::to_string(f.size()) + " field" + (f.size() == 1 ? "" : "s"));
@@ -173,19 +125,27 @@ learning::Demonstration ParseDemonstration(const std::string& text, const std::s
     X.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
     demo.poses.push_back(X);
   }
-  if (line == 0) Fail(name, 1, "empty file, expected '" + std::string(kMagic) + " 1' on the first line");
-  const int header_end = first_pose_line != 0 ? first_pose_line : line;
+  const int line = reader.lines_read();
+  const std::map<std::string, int>& key_line = reader.key_lines();
+  if (line == 0)
+    internal::TextLine{name, 1}.Fail("empty file, expected '" + std::string(kDemonstrationMagic) +
+                                     " 1' on the first line");
+  const int header_end = reader.first_row_line() != 0 ? reader.first_row_line() : line;
   for (const char* key : {"task_id", "target", "tolerance", "source"})
-    if (key_line.count(key) == 0) Fail(name, header_end, std::string("missing header key '") + key + "'", key);
+    if (key_line.count(key) == 0)
+      internal::TextLine{name, header_end}.Fail(std::string("missing header key '") + key + "'", key);
   if (demo.source == learning::DemonstrationSource::kPlanner && demo.planner.empty())
-    Fail(name, key_line.at("source"), "source = planner needs a 'planner = NAME' line", "source", "planner");
+    internal::TextLine{name, key_line.at("source")}.Fail("source = planner needs a 'planner = NAME' line", "source",
+                                                         "planner");
   if (demo.source == learning::DemonstrationSource::kPerson) {
     for (const auto& [key, at_line] : key_line)
       if (key == "planner" || key.rfind("true_sensitivity.", 0) == 0)
-        Fail(name, at_line, "key '" + key + "' is only for source = planner (this file says source = person)", key);
+        internal::TextLine{name, at_line}.Fail(
+            "key '" + key + "' is only for source = planner (this file says source = person)", key);
   }
   if (demo.poses.size() < 2)
-    Fail(name, line, "a demonstration needs at least 2 poses, got " + std::to_string(demo.poses.size()));
+    internal::TextLine{name, line}.Fail("a demonstration needs at least 2 poses, got " +
+                                        std::to_string(demo.poses.size()));
   try {
     learning::Validate(demo);  // everything above should have caught it; keep the two in step
   } catch (const std::invalid_argument& e) {
@@ -207,7 +167,7 @@ void WriteDemonstration(const std::string& path, const learning::Demonstration& 
   std::ostringstream out;
   out.imbue(std::locale::classic());
   out << std::setprecision(17);
-  out << kMagic << ' ' << kDemonstrationFormatVersion << '\n';
+  out << kDemonstrationMagic << ' ' << kDemonstrationFormatVersion << '\n';
   out << "# pliant demonstration file (docs/file_formats.md, \"Demonstration files\")\n";
   out << "task_id = " << demo.task_id << '\n';
   if (!demo.task_name.empty()) out << "task_name = " << demo.task_name << '\n';

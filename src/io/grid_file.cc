@@ -91,10 +91,10 @@ struct FileCloser {
 };
 using File = std::unique_ptr<std::FILE, FileCloser>;
 
-std::string Errno() { return std::strerror(errno); }
+std::string GridFileErrno() { return std::strerror(errno); }
 
 void WriteAll(std::FILE* f, const std::uint8_t* data, std::size_t n, const std::string& path) {
-  if (std::fwrite(data, 1, n, f) != n) throw FileError(path, "write failed: " + Errno());
+  if (std::fwrite(data, 1, n, f) != n) throw FileError(path, "write failed: " + GridFileErrno());
 }
 
 void ReadExactly(std::FILE* f, std::uint8_t* data, std::size_t n, const std::string& path, const char* what) {
@@ -132,7 +132,7 @@ void WriteGridFile(const std::string& path, const grid::VoxelGrid<deform::Deform
   PutU64(&header[kOffCount], static_cast<std::uint64_t>(g.num_cells()));
   PutU64(&header[kOffPayloadBytes], static_cast<std::uint64_t>(g.num_cells()) * kGridFileCellBytes);
   PutU64(&header[kOffChecksum], hash.h);
-  if (std::fseek(f, 0, SEEK_SET) != 0) throw FileError(path, "seek failed: " + Errno());
+  if (std::fseek(f, 0, SEEK_SET) != 0) throw FileError(path, "seek failed: " + GridFileErrno());
   WriteAll(f, header.data(), header.size(), path);
   out.Commit();
 }
@@ -144,7 +144,7 @@ grid::VoxelGrid<deform::DeformationVoxel> ReadGridFile(const std::string& path, 
   const std::uintmax_t file_bytes = std::filesystem::file_size(path, ec);
   if (ec) throw FileError(path, "cannot read the size of the grid file: " + ec.message());
   File f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw FileError(path, "cannot open grid file: " + Errno());
+  if (!f) throw FileError(path, "cannot open grid file: " + GridFileErrno());
 
   std::array<std::uint8_t, kGridFileHeaderBytes> h{};
   if (file_bytes < kMagic.size()) throw FileError(path, "not a pliant grid file (" + std::to_string(file_bytes) + " bytes)");

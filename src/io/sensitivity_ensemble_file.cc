@@ -15,6 +15,7 @@
 #include <pliant/io/atomic_file.h>
 #include <pliant/io/file_error.h>
 
+#include "headed_text_reader.h"
 #include "input_file.h"
 
 namespace pliant::io {
@@ -22,20 +23,8 @@ namespace {
 
 constexpr const char* kEnsembleMagic = "pliant-sensitivities";
 
-std::vector<std::string> EnsembleFields(const std::string& s) {
-  std::vector<std::string> out;
-  std::istringstream in(s);
-  for (std::string f; in >> f;) out.push_back(f);
-  return out;
-}
-
-// A line of the file being parsed, for messages "name:line: problem".
-struct EnsembleLine {
-  const std::string& name;
-  int line;
-  [[noreturn]] void Fail(const std::string& problem, const std::string& key = "", const std::string& value = "") const {
-    throw ConfigError(name + ":" + std::to_string(line) + ": " + problem, ConfigLocation{name, line, "", key, value});
-  }
+// The line ParseSensitivityEnsemble is on, with the id reader its keys share.
+struct EnsembleLine : internal::TextLine {
   // An object id in [0, 2^32); `what` names it ("key 'objects'").
   std::uint32_t Id(const std::string& text, const std::string& what, const std::string& key) const {
     std::uint32_t id = 0;
@@ -103,45 +92,16 @@ void Validate(const SensitivityEnsembleFile& file) {
 
 SensitivityEnsembleFile ParseSensitivityEnsemble(const std::string& text, const std::string& name) {
   SensitivityEnsembleFile file;
-  std::map<std::string, int> key_line;  // key -> line it was set on
   std::vector<std::vector<double>> rows;
   std::optional<std::int64_t> declared_rows;
   Eigen::Index reference_column = -1;
-  std::istringstream in(text);
-  std::string raw;
-  int line = 0, first_row_line = 0;
-  while (std::getline(in, raw)) {
-    ++line;
-    const EnsembleLine at{name, line};
-    if (line == 1 && raw.rfind("\xEF\xBB\xBF", 0) == 0) raw.erase(0, 3);  // a UTF-8 BOM
-    if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-    if (line == 1) {
-      const std::vector<std::string> f = EnsembleFields(raw);
-      const std::string expected =
-          std::string(kEnsembleMagic) + " " + std::to_string(kSensitivityEnsembleFormatVersion);
-      if (f.empty() || f[0] != kEnsembleMagic)
-        at.Fail("not a sensitivity-ensemble file: the first line must be '" + expected + "'");
-      std::int64_t version = 0;
-      if (f.size() != 2 || core::ParseInteger(f[1], &version) != core::NumberStatus::kOk)
-        at.Fail("expected '" + std::string(kEnsembleMagic) + " VERSION' with an integer version");
-      if (version != kSensitivityEnsembleFormatVersion)
-        at.Fail("unsupported sensitivity-ensemble format version " + f[1] + " (this reader reads version " +
-                std::to_string(kSensitivityEnsembleFormatVersion) + ")");
-      continue;
-    }
-    const std::string trimmed = internal::Trim(raw);
-    if (trimmed.empty() || trimmed[0] == '#') continue;
-    const std::size_t eq = trimmed.find('=');
-    if (eq != std::string::npos) {  // header line
-      const std::string key = internal::Trim(trimmed.substr(0, eq)), value = internal::Trim(trimmed.substr(eq + 1));
-      if (first_row_line != 0)
-        at.Fail("header line '" + key + " = ...' after the replicas (they start on line " +
-                    std::to_string(first_row_line) + ")",
-                key, value);
-      if (key.empty()) at.Fail("a header line needs a key before '='");
-      const auto [it, inserted] = key_line.emplace(key, line);
-      if (!inserted)
-        at.Fail("duplicate key '" + key + "' (first on line " + std::to_string(it->second) + ")", key, value);
+  internal::HeadedTextReader reader(
+      text, name, {kEnsembleMagic, kSensitivityEnsembleFormatVersion, "sensitivity-ensemble", "replicas"});
+  const std::map<std::string, int>& key_line = reader.key_lines();
+  while (reader.Next()) {
+    const EnsembleLine at{reader.at()};
+    if (reader.is_header()) {
+      const std::string &key = reader.key(), &value = reader.value();
       const std::string prefix = "name.";
       if (key == "scenario") {
         file.scenario = value;
@@ -152,7 +112,7 @@ SensitivityEnsembleFile ParseSensitivityEnsemble(const std::string& text, const 
       } else if (key == "reference") {
         if (value != "none") file.reference = at.Id(value, "key 'reference' (an object id or 'none')", key);
       } else if (key == "objects") {
-        const std::vector<std::string> f = EnsembleFields(value);
+        const std::vector<std::string> f = internal::SplitFields(value);
         if (f.empty()) at.Fail("key 'objects' is empty: expected the object ids of the columns", key, value);
         std::set<std::uint32_t> seen;
         for (const std::string& s : f) {
@@ -179,14 +139,13 @@ SensitivityEnsembleFile ParseSensitivityEnsemble(const std::string& text, const 
       continue;
     }
     // A replica row: the header is complete.
-    if (first_row_line == 0) {
-      first_row_line = line;
+    if (reader.first_row()) {
       for (const char* required : {"objects", "reference", "replicas"})
         if (key_line.count(required) == 0)
           at.Fail(std::string("missing header key '") + required + "' before the replicas", required);
       for (const auto& [id, label] : file.names)
         if (std::find(file.object_ids.begin(), file.object_ids.end(), id) == file.object_ids.end())
-          EnsembleLine{name, key_line.at("name." + std::to_string(id))}.Fail(
+          EnsembleLine{{name, key_line.at("name." + std::to_string(id))}}.Fail(
               "key 'name." + std::to_string(id) + "': object " + std::to_string(id) + " is not one of the objects (" +
                   JoinIds(file.object_ids) + ")",
               "name." + std::to_string(id), label);
@@ -194,13 +153,13 @@ SensitivityEnsembleFile ParseSensitivityEnsemble(const std::string& text, const 
         for (std::size_t k = 0; k < file.object_ids.size(); ++k)
           if (file.object_ids[k] == *file.reference) reference_column = static_cast<Eigen::Index>(k);
         if (reference_column < 0)
-          EnsembleLine{name, key_line.at("reference")}.Fail(
+          EnsembleLine{{name, key_line.at("reference")}}.Fail(
               "key 'reference': object " + std::to_string(*file.reference) + " is not one of the objects (" +
                   JoinIds(file.object_ids) + ")",
               "reference", std::to_string(*file.reference));
       }
     }
-    const std::vector<std::string> f = EnsembleFields(trimmed);
+    const std::vector<std::string> f = internal::SplitFields(reader.row());
     if (f.size() != file.object_ids.size())
       at.Fail("replica " + std::to_string(rows.size() + 1) + " has " + std::to_string(f.size()) + " value" +
               (f.size() == 1 ? "" : "s") + ", expected " + std::to_string(file.object_ids.size()) + " (objects " +
@@ -219,16 +178,17 @@ SensitivityEnsembleFile ParseSensitivityEnsemble(const std::string& text, const 
     }
     rows.push_back(std::move(row));
   }
+  const int line = reader.lines_read();
   if (line == 0) throw ConfigError(name + ":1: empty file, expected '" + std::string(kEnsembleMagic) + " 1'", name, 1);
-  if (first_row_line == 0) {
+  if (reader.first_row_line() == 0) {
     for (const char* required : {"objects", "reference", "replicas"})
       if (key_line.count(required) == 0)
-        EnsembleLine{name, line}.Fail(std::string("missing header key '") + required + "'", required);
-    EnsembleLine{name, line}.Fail("no replicas: expected " + std::to_string(*declared_rows) + " rows of " +
-                                  std::to_string(file.object_ids.size()) + " values after the header");
+        EnsembleLine{{name, line}}.Fail(std::string("missing header key '") + required + "'", required);
+    EnsembleLine{{name, line}}.Fail("no replicas: expected " + std::to_string(*declared_rows) + " rows of " +
+                                    std::to_string(file.object_ids.size()) + " values after the header");
   }
   if (static_cast<std::int64_t>(rows.size()) != *declared_rows)
-    EnsembleLine{name, key_line.at("replicas")}.Fail(
+    EnsembleLine{{name, key_line.at("replicas")}}.Fail(
         "key 'replicas' says " + std::to_string(*declared_rows) + " rows, the file has " + std::to_string(rows.size()),
         "replicas", std::to_string(*declared_rows));
   file.replicas.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(file.object_ids.size()));
