@@ -18,6 +18,7 @@
 
 #include "pliant_test/test_data.h"
 #include "support/cli_run.h"
+#include "support/scratch_dir_test.h"
 
 namespace {
 
@@ -119,19 +120,14 @@ replicas = 10
 0 1
 )";
 
-class LearnedPlanCli : public ::testing::Test {
+class LearnedPlanCli : public pliant::test::ScratchDirTest {
  protected:
+  LearnedPlanCli() : ScratchDirTest("pliant_learned_plan_cli") {}
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("pliant_learned_plan_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     Write("wall.cfg", kWallScenario);
     Write("wall.ens", kWallEnsemble);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  void Write(const std::string& name, const std::string& text) const { std::ofstream(Path(name)) << text; }
   // The wall ensemble with `from` replaced by `to` (first occurrence), as `name`.
   std::string Edited(const std::string& name, const std::string& from, const std::string& to) const {
     std::string text = kWallEnsemble;
@@ -141,7 +137,6 @@ class LearnedPlanCli : public ::testing::Test {
     Write(name, text);
     return Path(name);
   }
-  fs::path dir_;
 };
 
 TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {

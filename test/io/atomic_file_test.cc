@@ -20,20 +20,16 @@
 
 #include <pliant/io/file_error.h>
 
+#include <support/scratch_dir_test.h>
+
 namespace fs = std::filesystem;
 
 namespace pliant::io {
 namespace {
 
-class AtomicFileTest : public ::testing::Test {
+class AtomicFileTest : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("pliant_atomic_file_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  AtomicFileTest() : ScratchDirTest("pliant_atomic_file") {}
 
   static std::string Read(const fs::path& p) {
     std::ifstream in(p);
@@ -53,8 +49,6 @@ class AtomicFileTest : public ::testing::Test {
     }
     return "";
   }
-
-  fs::path dir_;
 };
 
 TEST_F(AtomicFileTest, ReplacesARegularFileWhole) {

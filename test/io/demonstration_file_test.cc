@@ -13,23 +13,16 @@
 
 #include <support/config_error_message.h>
 #include <support/expect_throws_message.h>
+#include <support/scratch_dir_test.h>
 
 namespace pliant::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class DemonstrationFileTest : public ::testing::Test {
+class DemonstrationFileTest : public test::ScratchDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pliant_demo_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  void Write(const std::string& name, const std::string& text) const { std::ofstream(Path(name)) << text; }
-  fs::path dir_;
+  DemonstrationFileTest() : ScratchDirTest("pliant_demo_test") {}
 };
 
 learning::Demonstration Example() {
