@@ -125,6 +125,21 @@ TEST_F(PandaSoftReach, AFoldedArmSelfCollides) {
             (std::vector<std::string>{"panda_link5-panda_link7", "panda_link5-panda_hand"}));
 }
 
+// The largest displacement of any body point of any link between configurations qa and qb.
+double LargestPointDisplacement(const RobotProblem& p, const Eigen::VectorXd& qa, const Eigen::VectorXd& qb,
+                                model::KinematicData* da, model::KinematicData* db) {
+  model::ForwardKinematics(*p.tree, qa, da);
+  model::ForwardKinematics(*p.tree, qb, db);
+  double moved = 0.0;
+  for (int l = 0; l < p.tree->num_links(); ++l) {
+    const deform::DeformationCostModel* m = p.model->link_model(l);
+    if (m == nullptr) continue;
+    for (int i = 0; i < m->body().size(); ++i)
+      moved = std::max(moved, (db->X_WL[l] * m->body().point(i) - da->X_WL[l] * m->body().point(i)).norm());
+  }
+  return moved;
+}
+
 TEST_F(PandaSoftReach, LeverArmBoundHoldsOnRandomShortMotions) {
   const RobotProblem p = Make("rrtconnect");
   const ob::SpaceInformationPtr& si = p.setup->getSpaceInformation();
@@ -146,15 +161,7 @@ TEST_F(PandaSoftReach, LeverArmBoundHoldsOnRandomShortMotions) {
     b.random();
     si->getStateSpace()->interpolate(a.get(), b.get(), 0.02, b.get());  // short motions
     const Eigen::VectorXd qa = p.map->ToConfiguration(a.get()), qb = p.map->ToConfiguration(b.get());
-    model::ForwardKinematics(*p.tree, qa, &da);
-    model::ForwardKinematics(*p.tree, qb, &db);
-    double moved = 0.0;
-    for (int l = 0; l < p.tree->num_links(); ++l) {
-      const deform::DeformationCostModel* m = p.model->link_model(l);
-      if (m == nullptr) continue;
-      for (int i = 0; i < m->body().size(); ++i)
-        moved = std::max(moved, (db.X_WL[l] * m->body().point(i) - da.X_WL[l] * m->body().point(i)).norm());
-    }
+    const double moved = LargestPointDisplacement(p, qa, qb, &da, &db);
     EXPECT_LE(moved, sampler.DisplacementBound(a.get(), b.get()) + 1e-12) << "trial " << trial;
   }
 }
@@ -186,15 +193,7 @@ TEST_F(PandaSoftReach, ReachWeightedDistanceBoundsPointMotion) {
     EXPECT_LE(d, bound * (1.0 + 1e-12)) << "trial " << trial;
     EXPECT_LE(bound, std::sqrt(8.0) * d * (1.0 + 1e-12)) << "trial " << trial;
     const Eigen::VectorXd qa = p.map->ToConfiguration(a.get()), qb = p.map->ToConfiguration(b.get());
-    model::ForwardKinematics(*p.tree, qa, &da);
-    model::ForwardKinematics(*p.tree, qb, &db);
-    double moved = 0.0;
-    for (int l = 0; l < p.tree->num_links(); ++l) {
-      const deform::DeformationCostModel* m = p.model->link_model(l);
-      if (m == nullptr) continue;
-      for (int i = 0; i < m->body().size(); ++i)
-        moved = std::max(moved, (db.X_WL[l] * m->body().point(i) - da.X_WL[l] * m->body().point(i)).norm());
-    }
+    const double moved = LargestPointDisplacement(p, qa, qb, &da, &db);
     EXPECT_LE(moved, bound + 1e-12) << "trial " << trial;
     tightest = std::max(tightest, moved / d);
   }

@@ -56,6 +56,7 @@
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "bench_stats.h"
+#include "probe_learning_setup.h"
 
 namespace {
 
@@ -217,18 +218,12 @@ OmplOutcome PlanWithOmpl(const io::Scenario& scenario, const learning::Sensitivi
 SeedResult RunSeed(const io::Scenario& scenario, std::uint64_t seed, const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   // The loop exactly as learning_study runs it (active rule, library defaults, no early stop).
-  app::ProblemOptions options;
-  options.objective = ompl_bridge::ObjectiveKind::kWeighted;
-  auto problem = std::make_shared<const app::DeformationProblem>(app::MakeDeformationProblem(scenario, options));
-  const learning::SampleAcceptance accept = app::MakeProbeSampleAcceptance(problem);
-  const Eigen::Isometry3d start = problem->map.ToPose(problem->setup->getProblemDefinition()->getStartState(0));
-  const learning::InsertionDemonstrator expert(problem->model, *scenario.probe, start, {}, accept);
-  learning::SensitivityLearnerParams lp;
-  lp.seed = seed;
-  lp.tip_B = Eigen::Vector3d(0.0, 0.0, 0.5 * scenario.probe->probe_length);
-  learning::SensitivityLearner learner(problem->model, lp);
-  const learning::TaskGenerator generator(
-      std::shared_ptr<const grid::VoxelGrid<deform::DeformationVoxel>>(problem->model, &problem->model->environment()));
+  bench::ProbeLearningSetup setup(scenario, {}, seed);
+  const std::shared_ptr<const app::DeformationProblem>& problem = setup.problem;
+  const learning::SampleAcceptance& accept = setup.accept;
+  learning::SensitivityLearner& learner = setup.learner;
+  const learning::InsertionDemonstrator& expert = setup.expert;
+  const learning::TaskGenerator& generator = setup.generator;
   learning::ActiveLearningParams ap;
   ap.seed = seed;
   ap.max_demonstrations = o.max_demos;

@@ -34,6 +34,7 @@
 #include <pliant/learning/insertion_demonstrator.h>
 
 #include "bench_stats.h"
+#include "probe_learning_setup.h"
 
 namespace {
 
@@ -51,17 +52,9 @@ struct Run {
 
 Run RunOne(const io::Scenario& scenario, learning::SensitivityLearnerParams lp, learning::TaskRule rule,
            std::uint64_t seed, int max_demos) {
-  app::ProblemOptions options;
-  options.objective = ompl_bridge::ObjectiveKind::kWeighted;
-  auto problem = std::make_shared<const app::DeformationProblem>(app::MakeDeformationProblem(scenario, options));
-  const learning::SampleAcceptance accept = app::MakeProbeSampleAcceptance(problem);
-  const Eigen::Isometry3d start = problem->map.ToPose(problem->setup->getProblemDefinition()->getStartState(0));
-  const learning::InsertionDemonstrator expert(problem->model, *scenario.probe, start, {}, accept);
-  lp.seed = seed;
-  lp.tip_B = Eigen::Vector3d(0.0, 0.0, 0.5 * scenario.probe->probe_length);
-  learning::SensitivityLearner learner(problem->model, lp);
-  const learning::TaskGenerator generator(
-      std::shared_ptr<const grid::VoxelGrid<deform::DeformationVoxel>>(problem->model, &problem->model->environment()));
+  bench::ProbeLearningSetup setup(scenario, lp, seed);
+  const learning::InsertionDemonstrator& expert = setup.expert;
+  const learning::TaskGenerator& generator = setup.generator;
   Run run;
   learning::ActiveLearningParams ap;
   ap.rule = rule;
@@ -84,7 +77,8 @@ Run RunOne(const io::Scenario& scenario, learning::SensitivityLearnerParams lp, 
       }
     }
   };
-  const learning::LearningResult result = learning::RunActiveLearning(learner, generator, expert, accept, ap, progress);
+  const learning::LearningResult result =
+      learning::RunActiveLearning(setup.learner, generator, expert, setup.accept, ap, progress);
   run.failures = static_cast<int>(result.failures.size());
   return run;
 }
