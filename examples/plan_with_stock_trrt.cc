@@ -16,7 +16,9 @@ int main(int argc, char** argv) {
   ompl::RNG::setSeed(7);  // before any OMPL random generator exists (OMPL 1.5.2)
   const std::string file = argc > 1 ? argv[1] : std::string(PLIANT_EXAMPLE_DATA_DIR) + "/scenarios/triple_wall.cfg";
   app::ProblemOptions options;
-  options.objective = ompl_bridge::ObjectiveKind::kWork;  // what stock T-RRT needs
+  // What `auto` gives stock T-RRT: work counted as cost ratios, ln(1 + c/u), so OMPL's
+  // scale-free temperature rule means the same in every scene (docs/decisions.md).
+  options.objective = ompl_bridge::ObjectiveKind::kRelativeWork;
   const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(file), options);
   problem.setup->setPlanner(std::make_shared<ompl::geometric::TRRT>(problem.setup->getSpaceInformation()));
   if (!problem.setup->solve(5.0) || !problem.setup->haveExactSolutionPath()) {

@@ -211,6 +211,35 @@ TEST(BenchmarkConfig, BundledConfigsParse) {
   EXPECT_EQ(names, (std::set<std::string>{"gradienttrrt", "trrt"}));
 }
 
+// The stock-planner table (docs/benchmarks.md, issue 14): one config per bundled scenario, each
+// running OMPL's five stock planners with OMPL's defaults, 10 runs of 30 s, the `auto` objectives.
+TEST(BenchmarkConfig, EveryBundledScenarioHasAStockPlannerConfig) {
+  namespace fs = std::filesystem;
+  const fs::path data(PLIANT_TEST_DATA_DIR);
+  std::set<std::string> scenarios, stock;
+  for (const auto& e : fs::directory_iterator(data / "scenarios")) {
+    if (e.path().extension() == ".cfg") scenarios.insert(e.path().stem().string());
+  }
+  for (const auto& e : fs::directory_iterator(data / "benchmarks" / "stock")) {
+    if (e.path().extension() == ".cfg") stock.insert(e.path().stem().string());
+  }
+  EXPECT_EQ(stock, scenarios);
+  for (const std::string& name : stock) {
+    const BenchmarkConfig c = LoadBenchmarkConfig((data / "benchmarks" / "stock" / (name + ".cfg")).string());
+    EXPECT_EQ(c.scenario.problem.name, name);
+    EXPECT_EQ(fs::path(c.benchmark.scenario_file).filename().string(), name + ".cfg");
+    EXPECT_EQ(c.benchmark.run_count, 10) << name;
+    EXPECT_EQ(c.benchmark.time_limit, 30.0) << name;
+    EXPECT_EQ(c.benchmark.objective, "auto") << name;
+    std::set<std::string> planners;
+    for (const BenchmarkPlanner& p : c.planners) {
+      planners.insert(p.planner);
+      EXPECT_TRUE(p.params.empty()) << name << " " << p.planner << ": OMPL's defaults";
+    }
+    EXPECT_EQ(planners, (std::set<std::string>{"bitrrt", "prmstar", "rrtconnect", "rrtstar", "trrt"})) << name;
+  }
+}
+
 // The cube-wall study (issue 10): its configs parse, and every placement of placements.txt,
 // applied as the -D overrides scripts/cube_wall_study.py passes, gives a start and a goal that
 // are feasible on the published scene (so no run of the study is wasted on a bad placement).

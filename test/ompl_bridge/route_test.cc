@@ -102,11 +102,15 @@ TEST(CubeWallRoute, SoftCubeWithColdTrrtAvoidsDeformation) {
   ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto objective = std::make_shared<DeformationWorkObjective>(p->si, p->model, *p->map);
-  // A low initial temperature makes T-RRT reject uphill work (its default, 100, accepts a
-  // cost-32 step into the wall on the first try: exp(−32/100) > 0.5).
+  // A cold T-RRT: a low initial temperature and almost no heating, so it never accepts uphill
+  // work. With OMPL's heating (x e^0.1 per rejected climb) T0 = 1e-3 reaches 32 (the cost-32 step
+  // into the wall) after ~100 rejections, and whether the path then squeezes through A depended
+  // on the random stream (4 of 8 streams did).
   const testing::Outcome out =
-      Solve(*p, PlannerRegistry::Default().Allocate("trrt", p->si, {{"range", "0.2"}, {"init_temperature", "1e-3"}}),
-            objective, testing::TimeCap(8.0));
+      Solve(*p,
+            PlannerRegistry::Default().Allocate(
+                "trrt", p->si, {{"range", "0.2"}, {"init_temperature", "1e-3"}, {"temp_change_factor", "1e-4"}}),
+            objective, testing::TimeCap(20.0));
   const double d = SolvedDeformation(*p, out, "cube_wall(soft) trrt work T0=1e-3");
   ASSERT_NE(out.path, nullptr);
   EXPECT_NEAR(testing::CrossingXY(*p, *out.path, kWallZ).x(), kHoleB, 0.04);
