@@ -9,6 +9,7 @@ option(PLIANT_WITH_OMPL "Build pliant::ompl, pliant::io and the pliant tool" ON)
 option(PLIANT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PLIANT_BUILD_FUZZERS "Build libFuzzer targets for our file readers (clang; implies ASan+UBSan)" OFF)
 option(PLIANT_UNITY_LIBRARIES "Unity-build the libraries and the pliant tool (scripts/sanitize.sh)" OFF)
+option(PLIANT_UNITY_TESTS "Build each test folder's files as shared unity-built executables (scripts/sanitize.sh)" OFF)
 set(PLIANT_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party data (OMPL.app problems, robot URDFs) used by optional tests; they skip when absent")
 

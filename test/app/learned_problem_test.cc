@@ -15,13 +15,15 @@
 
 #include "pliant_test/test_data.h"
 
+#include "support/data_files.h"
+
 namespace pliant::app {
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using test::DataScenario;
 
 // Relative to M1 (id 3, S 3 in the probe scene): L1, M1 and H1.
 io::SensitivityEnsembleFile ProbeFile() {
@@ -36,7 +38,7 @@ io::SensitivityEnsembleFile ProbeFile() {
 }
 
 TEST(ScenarioEnsemble, ScalesARelativeFileByTheReferencesSensitivityAndKeepsAnAbsoluteOne) {
-  const io::Scenario scenario = io::LoadScenario(Scenario("probe_insertion.cfg"));
+  const io::Scenario scenario = io::LoadScenario(DataScenario("probe_insertion.cfg"));
   const DeformationProblem problem = MakeDeformationProblem(scenario, ProblemOptions{});
   const ScenarioEnsembleResult r = ScenarioEnsemble(ProbeFile(), "f.ens", scenario, problem.model->environment());
   EXPECT_EQ(r.scale, 3.0) << "M1's sensitivity";
@@ -53,15 +55,15 @@ TEST(ScenarioEnsemble, ScalesARelativeFileByTheReferencesSensitivityAndKeepsAnAb
 }
 
 TEST(ScenarioEnsemble, RefusesObjectsNamesAndReferencesThatDoNotFitTheScenario) {
-  const io::Scenario scenario = io::LoadScenario(Scenario("probe_insertion.cfg"));
+  const io::Scenario scenario = io::LoadScenario(DataScenario("probe_insertion.cfg"));
   const DeformationProblem problem = MakeDeformationProblem(scenario, ProblemOptions{});
   const auto& env = problem.model->environment();
   io::SensitivityEnsembleFile f = ProbeFile();
   f.object_ids[0] = 9;
   f.names.erase(1);
-  PLIANT_EXPECT_INVALID_ARGUMENT(
-      ScenarioEnsemble(f, "f.ens", scenario, env),
-      "f.ens: object 9 is not a material object of " + Scenario("probe_insertion.cfg") + " (its objects: 1 2 3 4 5 6)");
+  PLIANT_EXPECT_INVALID_ARGUMENT(ScenarioEnsemble(f, "f.ens", scenario, env),
+                                 "f.ens: object 9 is not a material object of " + DataScenario("probe_insertion.cfg") +
+                                     " (its objects: 1 2 3 4 5 6)");
   f = ProbeFile();
   f.names[5] = "M2";
   PLIANT_EXPECT_INVALID_ARGUMENT(ScenarioEnsemble(f, "f.ens", scenario, env),
@@ -72,7 +74,7 @@ TEST(ScenarioEnsemble, RefusesObjectsNamesAndReferencesThatDoNotFitTheScenario) 
   // A reference that cannot scale: S inf, or S 0, in the scenario.
   for (const char* s : {"inf", "0"}) {
     const io::Scenario odd =
-        io::LoadScenario(Scenario("probe_insertion.cfg"), {std::string("pliant.material.M1:sensitivity=") + s});
+        io::LoadScenario(DataScenario("probe_insertion.cfg"), {std::string("pliant.material.M1:sensitivity=") + s});
     ProblemOptions unchecked;  // M1 at S inf is rigid, and the goal pose touches it
     unchecked.check_start_and_goal = false;
     const DeformationProblem odd_problem = MakeDeformationProblem(odd, unchecked);
@@ -82,7 +84,7 @@ TEST(ScenarioEnsemble, RefusesObjectsNamesAndReferencesThatDoNotFitTheScenario) 
 }
 
 TEST(InstallLearnedObjective, ReplacesTheObjectiveKeepsItsThresholdAndPlansProbes) {
-  const io::Scenario scenario = io::LoadScenario(Scenario("triple_wall.cfg"), {"problem:objective.threshold=0.5"});
+  const io::Scenario scenario = io::LoadScenario(DataScenario("triple_wall.cfg"), {"problem:objective.threshold=0.5"});
   DeformationProblem problem = MakeDeformationProblem(scenario, ProblemOptions{});
   ompl_bridge::LearnedDeformationObjectiveParams params;
   params.risk = ompl_bridge::SensitivityRisk::kWorstCase;
@@ -98,14 +100,14 @@ TEST(InstallLearnedObjective, ReplacesTheObjectiveKeepsItsThresholdAndPlansProbe
   PLIANT_EXPECT_INVALID_ARGUMENT(InstallLearnedObjective({{4}, Eigen::MatrixXd::Ones(1, 1)}, params, &problem), "4");
 
   DeformationProblem probe =
-      MakeDeformationProblem(io::LoadScenario(Scenario("probe_insertion.cfg")), ProblemOptions{});
+      MakeDeformationProblem(io::LoadScenario(DataScenario("probe_insertion.cfg")), ProblemOptions{});
   InstallLearnedObjective({{1, 3}, Eigen::MatrixXd::Ones(1, 2)}, {}, &probe);
   EXPECT_NE(probe.learned, nullptr);
   EXPECT_NE(probe.probe, nullptr) << "still the probe task";
 }
 
 TEST(EvaluateLearnedPath, SumsEachReplicaAlongThePathAndAppliesTheRisk) {
-  const io::Scenario scenario = io::LoadScenario(Scenario("triple_wall.cfg"));
+  const io::Scenario scenario = io::LoadScenario(DataScenario("triple_wall.cfg"));
   const Eigen::Vector3d S(0.5, 2.0, 4.0);  // replicas of the wall's S; 0.5 is the scenario's
   double risks[3];
   Eigen::VectorXd costs;

@@ -19,6 +19,8 @@
 
 #include "pliant_test/test_data.h"
 
+#include "support/data_files.h"
+
 namespace pliant::app {
 namespace {
 
@@ -66,7 +68,7 @@ int ExpectAgreement(const std::vector<Problem>& problems, bool rejections_cost_i
   return accepted;
 }
 
-std::string Data(const std::string& file) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + file; }
+using test::DataScenario;
 
 TEST(MotionCostConsistency, RigidBodyScenes) {
   ompl::RNG::setSeed(5);
@@ -74,10 +76,10 @@ TEST(MotionCostConsistency, RigidBodyScenes) {
     std::string file;
     std::vector<std::string> overrides;
     RigidCheck check;
-  } scenes[] = {{Data("triple_wall.cfg"), {}, RigidCheck::kExact},
-                {Data("multi_cost.cfg"), {}, RigidCheck::kExact},
-                {Data("cube_wall.cfg"), {}, RigidCheck::kExact},
-                {Data("halfsoft.cfg"), {}, RigidCheck::kExact},
+  } scenes[] = {{DataScenario("triple_wall.cfg"), {}, RigidCheck::kExact},
+                {DataScenario("multi_cost.cfg"), {}, RigidCheck::kExact},
+                {DataScenario("cube_wall.cfg"), {}, RigidCheck::kExact},
+                {DataScenario("halfsoft.cfg"), {}, RigidCheck::kExact},
                 // SE(2) with every mesh node in the grid, so the objectives see every rigid part.
                 {std::string(PLIANT_SHARED_DATA_DIR) + "/omplapp/2D/BugTrap_planar.cfg", {}, RigidCheck::kVoxel}};
   for (const auto& s : scenes) {
@@ -102,7 +104,8 @@ TEST(MotionCostConsistency, RobotScenes) {
   std::vector<std::pair<std::string, std::vector<std::string>>> scenes = {
       {std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg", {}}};
   if (std::filesystem::exists(std::string(PLIANT_SHARED_DATA_DIR) + "/example-robot-data"))
-    scenes.push_back({Data("panda_soft_reach.cfg"), {"pliant.robot:data_dir=" + std::string(PLIANT_SHARED_DATA_DIR)}});
+    scenes.push_back(
+        {DataScenario("panda_soft_reach.cfg"), {"pliant.robot:data_dir=" + std::string(PLIANT_SHARED_DATA_DIR)}});
   for (const auto& [file, overrides] : scenes) {
     const io::RobotScenario scenario = io::LoadRobotScenario(file, overrides);
     std::vector<RobotProblem> problems;

@@ -26,6 +26,7 @@
 #include <pliant/ompl_bridge/planner_registry.h>
 
 #include "pliant_test/test_data.h"
+#include "support/data_files.h"
 
 namespace pliant::app {
 using namespace ompl_bridge;
@@ -35,16 +36,16 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 const std::string kScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/panda_soft_reach.cfg";
-const std::string kSharedData = PLIANT_SHARED_DATA_DIR;
+using test::kSharedDataDir;
 
 class PandaSoftReach : public ::testing::Test {
  protected:
   void SetUp() override {
-    const std::string urdf = kSharedData + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
+    const std::string urdf = kSharedDataDir + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
     if (!std::ifstream(urdf).good())
       GTEST_SKIP() << "Panda URDF not found at " << urdf << " (set PLIANT_SHARED_DATA_DIR)";
     ompl::RNG::setSeed(7);
-    scenario_ = io::LoadRobotScenario(kScenario, {"pliant.robot:data_dir=" + kSharedData});
+    scenario_ = io::LoadRobotScenario(kScenario, {"pliant.robot:data_dir=" + kSharedDataDir});
   }
   RobotProblem Make(const std::string& planner, const std::vector<std::string>& overrides = {},
                     ObjectiveKind objective = ObjectiveKind::kAuto) const {
@@ -52,7 +53,7 @@ class PandaSoftReach : public ::testing::Test {
     options.planner_name = planner;
     options.objective = objective;
     if (overrides.empty()) return MakeRobotProblem(scenario_, options);
-    std::vector<std::string> all{"pliant.robot:data_dir=" + kSharedData};
+    std::vector<std::string> all{"pliant.robot:data_dir=" + kSharedDataDir};
     all.insert(all.end(), overrides.begin(), overrides.end());
     return MakeRobotProblem(io::LoadRobotScenario(kScenario, all), options);
   }

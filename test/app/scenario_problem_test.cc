@@ -14,13 +14,15 @@
 
 #include "pliant_test/test_data.h"
 
+#include "support/data_files.h"
+
 namespace pliant::app {
 using namespace ompl_bridge;
 namespace {
 
 namespace og = ompl::geometric;
 
-std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using test::DataScenario;
 
 TEST(ScenarioProblem, ObjectiveNamesRoundTripAndAutoFollowsThePlanner) {
   for (const char* name : {"auto", "weighted", "work", "relative_work", "integral"})
@@ -40,7 +42,7 @@ TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
     ProblemOptions options;
     options.objective = ObjectiveKind::kWeighted;
     options.p = 0.0;
-    const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(Scenario(file)), options);
+    const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(DataScenario(file)), options);
     ASSERT_NE(problem.setup, nullptr);
     EXPECT_NE(dynamic_cast<const WeightedDeformationObjective*>(problem.setup->getOptimizationObjective().get()),
               nullptr);
@@ -65,7 +67,7 @@ TEST(ScenarioProblem, EveryBundledScenarioBecomesASolvableProblem) {
 // stock T-RRT with OMPL's default parameters then crosses the soft half in 1 of 10 runs of
 // 30 s; with the body's radius it crosses every seed in about a second (docs/benchmarks.md).
 TEST(ScenarioProblem, TheBodyRadiusMetricLetsStockTrrtCrossHalfsoft) {
-  const io::Scenario scenario = io::LoadScenario(Scenario("halfsoft.cfg"), {"pliant.body:rotation_weight=auto"});
+  const io::Scenario scenario = io::LoadScenario(DataScenario("halfsoft.cfg"), {"pliant.body:rotation_weight=auto"});
   ProblemOptions options;
   options.planner_name = "trrt";
   for (const unsigned seed : {1u, 2u, 3u}) {
@@ -79,7 +81,7 @@ TEST(ScenarioProblem, TheBodyRadiusMetricLetsStockTrrtCrossHalfsoft) {
     EXPECT_TRUE(EvaluatePath(problem, problem.setup->getSolutionPath()).feasible) << seed;
   }
   // Without the key the weight is OMPL's.
-  const DeformationProblem plain = MakeDeformationProblem(io::LoadScenario(Scenario("halfsoft.cfg")), options);
+  const DeformationProblem plain = MakeDeformationProblem(io::LoadScenario(DataScenario("halfsoft.cfg")), options);
   EXPECT_EQ(plain.setup->getStateSpace()->as<ompl::base::CompoundStateSpace>()->getSubspaceWeight(1), 1.0);
 }
 
@@ -88,7 +90,7 @@ TEST(ScenarioProblem, EvaluatePathOfAStraightMotionThroughSoftWallsChargesEachCe
   // per-state variant charges the puck every sample it sits in a wall; swept-once charges the
   // 6-cell-thick walls' cells once each, so it is strictly smaller.
   const DeformationProblem problem =
-      MakeDeformationProblem(io::LoadScenario(Scenario("triple_wall.cfg")), ProblemOptions{});
+      MakeDeformationProblem(io::LoadScenario(DataScenario("triple_wall.cfg")), ProblemOptions{});
   og::PathGeometric path(problem.setup->getSpaceInformation(), problem.setup->getProblemDefinition()->getStartState(0),
                          problem.setup->getGoal()->as<ompl::base::GoalState>()->getState());
   const PathReport report = EvaluatePath(problem, path);
@@ -102,7 +104,7 @@ TEST(ScenarioProblem, EvaluatePathIntegralCostIsTheIntegralObjectivesPathCost) {
   // by motion, on a path whose middle state sits in a soft wall (three states, two motions).
   ProblemOptions options;
   options.objective = ObjectiveKind::kIntegral;
-  const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(Scenario("triple_wall.cfg")), options);
+  const DeformationProblem problem = MakeDeformationProblem(io::LoadScenario(DataScenario("triple_wall.cfg")), options);
   const auto si = problem.setup->getSpaceInformation();
   const ompl::base::State* start = problem.setup->getProblemDefinition()->getStartState(0);
   const ompl::base::State* goal = problem.setup->getGoal()->as<ompl::base::GoalState>()->getState();
@@ -122,20 +124,20 @@ TEST(ScenarioProblem, EvaluatePathIntegralCostIsTheIntegralObjectivesPathCost) {
 TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   // The triple wall's start, moved into a rigid wall (option 0).
   const io::Scenario rigid = io::LoadScenario(
-      Scenario("triple_wall.cfg"),
+      DataScenario("triple_wall.cfg"),
       {"pliant.material.wall:deformability=0", "pliant.material.wall:sensitivity=1", "problem:start.y=0.12"});
   PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(rigid, ProblemOptions{}), "start is infeasible");
   ProblemOptions bad_p;
   bad_p.p = 1.5;
-  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(io::LoadScenario(Scenario("cube_wall.cfg")), bad_p), "1.5");
+  PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(io::LoadScenario(DataScenario("cube_wall.cfg")), bad_p), "1.5");
   // OMPL.app's sampler key installs that OMPL valid-state sampler (as OMPL.app's CFGBenchmark).
-  const io::Scenario sampler = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:sampler=bridge_test"});
+  const io::Scenario sampler = io::LoadScenario(DataScenario("cube_wall.cfg"), {"problem:sampler=bridge_test"});
   const auto si = MakeDeformationProblem(sampler, ProblemOptions{}).setup->getSpaceInformation();
   EXPECT_NE(dynamic_cast<ompl::base::BridgeTestValidStateSampler*>(si->allocValidStateSampler().get()), nullptr);
   // OMPL.app's objective and objective.threshold keys: the objective fills --objective auto, a
   // contradicting explicit one is an error.
   const io::Scenario length =
-      io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=length", "problem:objective.threshold=0.5"});
+      io::LoadScenario(DataScenario("cube_wall.cfg"), {"problem:objective=length", "problem:objective.threshold=0.5"});
   const DeformationProblem by_length = MakeDeformationProblem(length, ProblemOptions{});
   EXPECT_EQ(by_length.objective, ompl_bridge::ObjectiveKind::kLength);
   const auto objective = by_length.setup->getOptimizationObjective();
@@ -144,14 +146,15 @@ TEST(ScenarioProblem, InfeasibleStartsAndBadOptionsAreErrors) {
   ProblemOptions work;
   work.objective = ompl_bridge::ObjectiveKind::kWork;
   PLIANT_EXPECT_INVALID_ARGUMENT(MakeDeformationProblem(length, work), "contradicts [problem] objective = length");
-  const io::Scenario clearance = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=max min clearance"});
+  const io::Scenario clearance =
+      io::LoadScenario(DataScenario("cube_wall.cfg"), {"problem:objective=max min clearance"});
   EXPECT_EQ(MakeDeformationProblem(clearance, ProblemOptions{}).objective,
             ompl_bridge::ObjectiveKind::kMaxMinClearance);
-  const io::Scenario unknown = io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:objective=smoothness"});
+  const io::Scenario unknown = io::LoadScenario(DataScenario("cube_wall.cfg"), {"problem:objective=smoothness"});
   EXPECT_THROW(MakeDeformationProblem(unknown, ProblemOptions{}), io::ConfigError);
   // Context keys OMPL knows are applied.
   const io::Scenario fraction =
-      io::LoadScenario(Scenario("cube_wall.cfg"), {"problem:longest_valid_segment_fraction=0.002"});
+      io::LoadScenario(DataScenario("cube_wall.cfg"), {"problem:longest_valid_segment_fraction=0.002"});
   EXPECT_NEAR(MakeDeformationProblem(fraction, ProblemOptions{})
                   .setup->getSpaceInformation()
                   ->getStateSpace()

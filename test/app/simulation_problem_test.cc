@@ -21,12 +21,13 @@
 
 #include "pliant_test/test_data.h"
 #include "support/config_error_message.h"
+#include "support/data_files.h"
 
 namespace pliant::app {
 namespace {
 
 const std::string kScenarios = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/";
-const std::string kSharedData = PLIANT_SHARED_DATA_DIR;
+using test::kSharedDataDir;
 
 TEST(SimulationProblem, RigidBodyScenesNameTheirCoordinates) {
   const SimulationProblem p = LoadSimulationProblem(kScenarios + "peg_in_hole.cfg");
@@ -46,11 +47,11 @@ TEST(SimulationProblem, ScenesWithoutTheSimulatorSectionAreRefused) {
 }
 
 TEST(SimulationProblem, ThePandaPutsItsPegInTheHoleThroughContact) {
-  const std::string urdf = kSharedData + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
+  const std::string urdf = kSharedDataDir + "/example-robot-data/robots/panda_description/urdf/panda.urdf";
   if (!std::ifstream(urdf).good())
     GTEST_SKIP() << "Panda URDF not found at " << urdf << " (set PLIANT_SHARED_DATA_DIR)";
   const SimulationProblem p =
-      LoadSimulationProblem(kScenarios + "panda_peg_in_hole.cfg", {"pliant.robot:data_dir=" + kSharedData});
+      LoadSimulationProblem(kScenarios + "panda_peg_in_hole.cfg", {"pliant.robot:data_dir=" + kSharedDataDir});
   const auto& arm = dynamic_cast<const model::ArticulatedCostModel&>(*p.robot);
   EXPECT_EQ(p.coordinates.size(), 8u);
   EXPECT_EQ(p.coordinates.front(), "panda_joint1");
@@ -81,10 +82,10 @@ TEST(SimulationProblem, ThePandaPutsItsPegInTheHoleThroughContact) {
   EXPECT_NE(p.regions->Mask(tip(p.start)), 0u);
 }
 
-std::string File(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using test::DataScenario;
 
 TEST(SimulationProblem, TheMazeCarriesItsGivenRegions) {
-  const SimulationProblem problem = MakeSimulationProblem(io::LoadScenario(File("se2_maze.cfg")));
+  const SimulationProblem problem = MakeSimulationProblem(io::LoadScenario(DataScenario("se2_maze.cfg")));
   ASSERT_NE(problem.regions, nullptr);
   EXPECT_EQ(problem.regions->names(),
             (std::vector<std::string>{"room_left", "room_middle", "room_right", "corridor_top", "corridor_bottom"}));
@@ -97,7 +98,7 @@ TEST(SimulationProblem, TheMazeCarriesItsGivenRegions) {
 
 TEST(SimulationProblem, AutomaticRegionsAreSpatialSegments) {
   const SimulationProblem problem =
-      MakeSimulationProblem(io::LoadScenario(File("se2_maze.cfg"), {"pliant.sim:regions=automatic"}));
+      MakeSimulationProblem(io::LoadScenario(DataScenario("se2_maze.cfg"), {"pliant.sim:regions=automatic"}));
   // Three rooms, each split where the corridors cross it (the distance field peaks there).
   EXPECT_EQ(problem.regions->num_regions(), 6);
   EXPECT_EQ(problem.regions->names()[0], "segment_0");
@@ -108,8 +109,9 @@ TEST(SimulationProblem, AutomaticRegionsAreSpatialSegments) {
 
 TEST(SimulationProblem, ARegionWithoutFreeCellsNamesItsSection) {
   // The maze's bottom-left corner is wall: a region there holds no free cell.
-  const io::Scenario scenario = io::LoadScenario(
-      File("se2_maze.cfg"), {"pliant.region.room_left:min=0 0 -0.5625", "pliant.region.room_left:max=0.5 0.5 0.4375"});
+  const io::Scenario scenario =
+      io::LoadScenario(DataScenario("se2_maze.cfg"),
+                       {"pliant.region.room_left:min=0 0 -0.5625", "pliant.region.room_left:max=0.5 0.5 0.4375"});
   PLIANT_EXPECT_THROWS_MESSAGE(MakeSimulationProblem(scenario), io::ConfigError,
                                "se2_maze.cfg:" + std::to_string(scenario.regions[0].line) +
                                    ": [pliant.region.room_left] ConvexRegionGrid::FromBoxes: region 'room_left' (min "

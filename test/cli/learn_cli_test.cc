@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pliant_test/test_data.h"
+#include "support/cli_output.h"
 #include "support/cli_run.h"
 
 namespace {
@@ -22,28 +23,18 @@ namespace fs = std::filesystem;
 using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
-const std::string kProbe = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
+const std::string kDemonstrationScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
 // Planning seconds per demonstration: sanitizer builds plan about 10x slower (as
 // test/ompl_bridge/planning_fixture.h's kTimeCapScale), so they get 10x the time for the same search.
 #ifdef PLIANT_SANITIZE
-const std::string kPlanTime = "5";
+const std::string kDemonstrationPlanTime = "5";
 #else
-const std::string kPlanTime = "0.5";
+const std::string kDemonstrationPlanTime = "0.5";
 #endif
-const std::string kSmall = " --max-demos 2 --min-demos 1 --samples 4 --replicas 2 --time " + kPlanTime;
+const std::string kSmall = " --max-demos 2 --min-demos 1 --samples 4 --replicas 2 --time " + kDemonstrationPlanTime;
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
-  fs::remove_all(dir);
-  return dir;
-}
+using pliant::test::FreshDir;
+using pliant::test::ReadText;
 
 int CountFiles(const fs::path& dir, const std::string& extension) {
   int n = 0;
@@ -62,7 +53,8 @@ void ExpectEstimateShape(const nlohmann::json& e, std::size_t objects) {
 
 TEST(PliantLearn, WritesTheDocumentedJsonAndFilesAndARerunReusesTheDemonstrations) {
   const fs::path dir = FreshDir("pliant_learn_cli_reuse");
-  const std::string command = "learn " + kProbe + kSmall + " --json --demos " + (dir / "demos").string();
+  const std::string command =
+      "learn " + kDemonstrationScenario + kSmall + " --json --demos " + (dir / "demos").string();
   const CliRun first = RunPliant(command + " --out " + (dir / "out").string());
   ASSERT_EQ(first.exit_code, 0) << first.out;
   const nlohmann::json a = nlohmann::json::parse(first.out);
@@ -119,7 +111,7 @@ TEST(PliantLearn, WritesTheDocumentedJsonAndFilesAndARerunReusesTheDemonstration
 TEST(PliantLearn, WaitsForAPersonsRecordingAndResumesWithIt) {
   const fs::path dir = FreshDir("pliant_learn_cli_files");
   const std::string command =
-      "learn " + kProbe + kSmall + " --random --demonstrator files --json --demos " + dir.string();
+      "learn " + kDemonstrationScenario + kSmall + " --random --demonstrator files --json --demos " + dir.string();
   const CliRun waiting = RunPliant(command);
   ASSERT_EQ(waiting.exit_code, 3) << waiting.out;
   const nlohmann::json w = nlohmann::json::parse(waiting.out);
@@ -174,16 +166,17 @@ TEST(PliantLearn, RefusesBadInputWithAClearMessage) {
       << "0 0 0.1 1 0 0 0\n0 0 0.09 1 0 0 0\n";
   const Case cases[] = {
       {"learn " + triple, "triple_wall.cfg: pliant learn needs a probe scenario"},
-      {"learn " + kProbe + " --demonstrator robot", "--demonstrator"},
-      {"learn " + kProbe + " --max-demos -1", "--max-demos"},
-      {"learn " + kProbe + " --replicas 1", "--replicas"},
-      {"learn " + kProbe + " --samples 1000000000", "--samples"},
-      {"learn " + kProbe + " --active --random", "--random"},
-      {"learn " + kProbe + " --demonstrator files", "--demonstrator files needs --demos DIR"},
-      {"learn " + kProbe + kSmall + " --demos " + (dir / "corrupt").string(), "task-01.demo:3:"},
-      {"learn " + kProbe + kSmall + " --demos " + (dir / "other").string(),
+      {"learn " + kDemonstrationScenario + " --demonstrator robot", "--demonstrator"},
+      {"learn " + kDemonstrationScenario + " --max-demos -1", "--max-demos"},
+      {"learn " + kDemonstrationScenario + " --replicas 1", "--replicas"},
+      {"learn " + kDemonstrationScenario + " --samples 1000000000", "--samples"},
+      {"learn " + kDemonstrationScenario + " --active --random", "--random"},
+      {"learn " + kDemonstrationScenario + " --demonstrator files", "--demonstrator files needs --demos DIR"},
+      {"learn " + kDemonstrationScenario + kSmall + " --demos " + (dir / "corrupt").string(), "task-01.demo:3:"},
+      {"learn " + kDemonstrationScenario + kSmall + " --demos " + (dir / "other").string(),
        "task-01.demo: task_id 'task-07' is not the task asked for, 'task-01'"},
-      {"learn " + kProbe + kSmall + " --demos " + (dir / "moved").string(), " m from the target of task-01"},
+      {"learn " + kDemonstrationScenario + kSmall + " --demos " + (dir / "moved").string(),
+       " m from the target of task-01"},
   };
   for (const Case& c : cases) {
     const CliRun run = RunPliant(c.args + " --json");

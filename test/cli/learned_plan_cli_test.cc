@@ -26,16 +26,16 @@ namespace fs = std::filesystem;
 using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
-const std::string kProbe = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
+const std::string kPlanningScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
 // The probe that fits the 1 cm gaps (as pliant_cli_test's contract check): the shipped one makes
 // entering a gap a narrow passage.
 const std::string kNarrowProbe = " -D pliant.probe:radius=0.0025 -D pliant.body.cylinder.probe:radius=0.0025";
 // RRT* under the worst case goes around from 0.4 s on (seeds 1, 4-7); sanitizer builds plan about
 // 10x slower, so 4 s there.
 #ifdef PLIANT_SANITIZE
-const std::string kPlanTime = "4";
+const std::string kLearnedPlanTime = "4";
 #else
-const std::string kPlanTime = "1";
+const std::string kLearnedPlanTime = "1";
 #endif
 
 // A 2 × 2 m plane of 5 cm cells, one cell thick; a point body. Object A (id 1, S 1) is a wall
@@ -143,7 +143,7 @@ TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {
   nlohmann::json plans[2];
   const char* risks[2] = {"mean", "worst"};
   for (int i = 0; i < 2; ++i) {
-    const CliRun run = RunPliant("plan " + Path("wall.cfg") + " --planner rrtstar --seed 1 --time " + kPlanTime +
+    const CliRun run = RunPliant("plan " + Path("wall.cfg") + " --planner rrtstar --seed 1 --time " + kLearnedPlanTime +
                                  " --sensitivities " + Path("wall.ens") + " --risk " + risks[i] + " --json");
     ASSERT_EQ(run.exit_code, 0) << run.out;
     plans[i] = nlohmann::json::parse(run.out);
@@ -178,7 +178,7 @@ TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {
 
   // CVaR: the option reaches the report; text output names the file and the risk (RRT-Connect:
   // the first path, quickly).
-  const CliRun cvar = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kPlanTime +
+  const CliRun cvar = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kLearnedPlanTime +
                                 " --sensitivities " + Path("wall.ens") + " --risk cvar --cvar-alpha 0.3 --json");
   ASSERT_EQ(cvar.exit_code, 0) << cvar.out;
   const nlohmann::json c = nlohmann::json::parse(cvar.out)["sensitivities"];
@@ -187,7 +187,7 @@ TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {
   std::sort(costs.rbegin(), costs.rend());
   EXPECT_NEAR(c["path"]["risk"].get<double>(), (costs[0] + costs[1] + costs[2]) / 3.0, 1e-9)
       << "the path's CVaR: the mean of its ⌈0.3·10⌉ = 3 worst replica costs";
-  const CliRun text = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kPlanTime +
+  const CliRun text = RunPliant("plan " + Path("wall.cfg") + " --planner rrtconnect --time " + kLearnedPlanTime +
                                 " --sensitivities " + Path("wall.ens"));
   ASSERT_EQ(text.exit_code, 0) << text.out;
   EXPECT_NE(text.out.find("objective learned"), std::string::npos) << text.out;
@@ -195,7 +195,7 @@ TEST_F(LearnedPlanCli, WorstCaseGoesAroundTheUncertainWallThatTheMeanCrosses) {
 }
 
 TEST_F(LearnedPlanCli, LearnWritesAnEnsembleThatPlanReadsOnTheProbeScene) {
-  const CliRun learn = RunPliant("learn " + kProbe +
+  const CliRun learn = RunPliant("learn " + kPlanningScenario +
                                  " --max-demos 2 --min-demos 1 --samples 4 --replicas 4 --json --out " + Path("out"));
   ASSERT_EQ(learn.exit_code, 0) << learn.out;
   const nlohmann::json l = nlohmann::json::parse(learn.out);
@@ -213,8 +213,9 @@ TEST_F(LearnedPlanCli, LearnWritesAnEnsembleThatPlanReadsOnTheProbeScene) {
   EXPECT_NE(text.str().find("name.5 = H1"), std::string::npos) << "the scenario's material names";
   EXPECT_NE(text.str().find("scenario = probe_insertion"), std::string::npos);
 
-  const CliRun plan = RunPliant("plan " + kProbe + kNarrowProbe + " --planner probeinsertion --seed 2 --time " +
-                                kPlanTime + " --sensitivities " + ens + " --risk worst --json");
+  const CliRun plan =
+      RunPliant("plan " + kPlanningScenario + kNarrowProbe + " --planner probeinsertion --seed 2 --time " +
+                kLearnedPlanTime + " --sensitivities " + ens + " --risk worst --json");
   ASSERT_TRUE(plan.exit_code == 0 || plan.exit_code == 2) << plan.out;
   const nlohmann::json p = nlohmann::json::parse(plan.out);
   EXPECT_EQ(p["objective"], "learned");
@@ -233,7 +234,7 @@ TEST_F(LearnedPlanCli, LearnWritesAnEnsembleThatPlanReadsOnTheProbeScene) {
 }
 
 TEST_F(LearnedPlanCli, BenchPlansWithTheEnsembleOfItsConfig) {
-  Write("bench.cfg", "[benchmark]\ntime_limit = " + kPlanTime +
+  Write("bench.cfg", "[benchmark]\ntime_limit = " + kLearnedPlanTime +
                          "\nmem_limit = 4096\nrun_count = 1\npliant.scenario = wall.cfg\n"
                          "pliant.sensitivities = wall.ens\npliant.risk = worst\n\n[planner]\nrrtstar =\n");
   const CliRun run = RunPliant("bench-run " + Path("bench.cfg") + " --index 0 --seed 1");

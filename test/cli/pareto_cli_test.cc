@@ -11,32 +11,24 @@
 #include <nlohmann/json.hpp>
 
 #include "pliant_test/test_data.h"
+#include "support/cli_output.h"
 #include "support/cli_run.h"
+#include "support/data_files.h"
 
 namespace {
 
 using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
-std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using pliant::test::DataScenario;
 
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+using pliant::test::FreshDir;
+using pliant::test::ReadText;
 
 TEST(ParetoCli, WritesTheTablesThePlotAndOnePicturePerClass) {
   const std::filesystem::path dir = FreshDir("pliant_pareto_cli_test_out");
-  const CliRun run = RunPliant("pareto " + Scenario("triple_wall.cfg") + " --p 0,0.01,0.02,0.05,0.1,0.9 --out " +
-                               dir.string());
+  const CliRun run =
+      RunPliant("pareto " + DataScenario("triple_wall.cfg") + " --p 0,0.01,0.02,0.05,0.1,0.9 --out " + dir.string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NE(run.out.find("classes"), std::string::npos) << run.out;
   std::ifstream csv(dir / "pareto.csv");
@@ -60,7 +52,7 @@ TEST(ParetoCli, WritesTheTablesThePlotAndOnePicturePerClass) {
 }
 
 TEST(ParetoCli, JsonIsOneObjectWithTheSweep) {
-  const CliRun run = RunPliant("pareto " + Scenario("triple_wall.cfg") + " --p 0:0.05:0.1 --json");
+  const CliRun run = RunPliant("pareto " + DataScenario("triple_wall.cfg") + " --p 0:0.05:0.1 --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);  // fails on anything but one JSON value
   ASSERT_TRUE(j.is_object());
@@ -85,12 +77,12 @@ TEST(ParetoCli, BadArgumentsExitWithOneAndAMessage) {
     std::string args;
     std::string message;
   } cases[] = {
-      {"pareto " + Scenario("triple_wall.cfg") + " --p 0:0:1", "STEP must be > 0"},
-      {"pareto " + Scenario("triple_wall.cfg") + " --p 0.5:0.1:1.5", "outside [0, 1]"},
-      {"pareto " + Scenario("triple_wall.cfg") + " --p x", "not a finite number"},
-      {"pareto " + Scenario("cube_wall.cfg"), "se3"},
+      {"pareto " + DataScenario("triple_wall.cfg") + " --p 0:0:1", "STEP must be > 0"},
+      {"pareto " + DataScenario("triple_wall.cfg") + " --p 0.5:0.1:1.5", "outside [0, 1]"},
+      {"pareto " + DataScenario("triple_wall.cfg") + " --p x", "not a finite number"},
+      {"pareto " + DataScenario("cube_wall.cfg"), "se3"},
       {"pareto /nonexistent/scene.cfg", "scene.cfg"},
-      {"pareto " + Scenario("triple_wall.cfg") + " -D pliant.grid:nonsense=1", "nonsense"},
+      {"pareto " + DataScenario("triple_wall.cfg") + " -D pliant.grid:nonsense=1", "nonsense"},
   };
   for (const auto& c : cases) {
     const CliRun run = RunPliant(c.args, true);

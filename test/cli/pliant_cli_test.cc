@@ -12,13 +12,14 @@
 
 #include "pliant_test/test_data.h"
 #include "support/cli_run.h"
+#include "support/data_files.h"
 
 namespace {
 
 using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
-std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using pliant::test::DataScenario;
 
 TEST(PliantCli, PlanWithoutArgumentsPlansTheDefaultScenario) {
   const CliRun run = RunPliant("plan");
@@ -28,7 +29,8 @@ TEST(PliantCli, PlanWithoutArgumentsPlansTheDefaultScenario) {
 }
 
 TEST(PliantCli, JsonOutputIsExactlyOneObjectWithTheDocumentedKeys) {
-  const CliRun run = RunPliant("plan " + Scenario("cube_wall.cfg") + " --planner rrtconnect --seed 3 --time 10 --json");
+  const CliRun run =
+      RunPliant("plan " + DataScenario("cube_wall.cfg") + " --planner rrtconnect --seed 3 --time 10 --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);  // throws (fails) on anything but one JSON value
   ASSERT_TRUE(j.is_object());
@@ -162,7 +164,7 @@ TEST(PliantCli, OutWritesCsvSvgAndPly) {
 }
 
 TEST(PliantCli, InfoReportsGridMaterialsAndMemory) {
-  const CliRun run = RunPliant("info " + Scenario("triple_wall.cfg") + " --json");
+  const CliRun run = RunPliant("info " + DataScenario("triple_wall.cfg") + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const nlohmann::json j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["grid"]["cells"], 30 * 66 * 30);
@@ -224,7 +226,7 @@ TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
       {"plan --objective best", "best"},
       {"plan -D pliant.grid:resolution=-1", "resolution"},
       {"plan -D pliant.grid:nosuchkey=1", "nosuchkey"},
-      {"info " + Scenario("triple_wall.cfg") + " -D pliant.material.wall:deformability=nan", "deformability"},
+      {"info " + DataScenario("triple_wall.cfg") + " -D pliant.material.wall:deformability=nan", "deformability"},
   };
   for (const Case& c : cases) {
     const CliRun run = RunPliant(c.args, /*fold_stderr=*/true);
@@ -238,7 +240,7 @@ TEST(PliantCli, BadInputsFailWithAClearMessageAndExitCode1) {
 // With --json every error is also one JSON object on stdout (docs/file_formats.md, "Errors"):
 // a script reading stdout never gets an empty document.
 TEST(PliantCli, JsonErrorsAreOneObjectOnStdout) {
-  const std::string triple = Scenario("triple_wall.cfg");
+  const std::string triple = DataScenario("triple_wall.cfg");
   const struct {
     std::string args;
     std::string kind;

@@ -20,7 +20,7 @@ namespace {
 using test::MakeBoxMesh;
 
 // Configuration of the R^3 body at (x, 0, 0).
-Eigen::VectorXd At(double x) { return Eigen::Vector3d(x, 0.0, 0.0); }
+Eigen::VectorXd StateAt(double x) { return Eigen::Vector3d(x, 0.0, 0.0); }
 
 // Robot: cube [-0.25, 0.25]^3. Rigid wall x in [2, 2.5] (exact FCL); soft slab x in [-2, -1]
 // (grid, D 0.5, S 2) in a grid covering x in [-3, 3].
@@ -54,37 +54,37 @@ class HybridCostModelTest : public ::testing::Test {
 
 TEST_F(HybridCostModelTest, RigidPartsAreExact) {
   // The robot's face is at x + 0.25; the wall starts at 2. Exact to well below a grid cell.
-  EXPECT_TRUE(checker_->IsFeasible(At(1.74)));
-  EXPECT_FALSE(checker_->IsFeasible(At(1.76)));
-  EXPECT_FALSE(checker_->EvaluateState(At(1.76)).feasible);
-  EXPECT_DOUBLE_EQ(checker_->EvaluateState(At(1.76)).cost, 0.0);
-  EXPECT_DOUBLE_EQ(checker_->EvaluateState(At(0.0)).cost, 0.0);  // free space
+  EXPECT_TRUE(checker_->IsFeasible(StateAt(1.74)));
+  EXPECT_FALSE(checker_->IsFeasible(StateAt(1.76)));
+  EXPECT_FALSE(checker_->EvaluateState(StateAt(1.76)).feasible);
+  EXPECT_DOUBLE_EQ(checker_->EvaluateState(StateAt(1.76)).cost, 0.0);
+  EXPECT_DOUBLE_EQ(checker_->EvaluateState(StateAt(0.0)).cost, 0.0);  // free space
 }
 
 TEST_F(HybridCostModelTest, SoftPartsCostAndStayFeasible) {
   // Rigid robot (D 0) in soft material (D 0.5, S 2): every point pays D_e/(D_e+0)·S_e = 2.
-  const deform::StateCost inside = checker_->EvaluateState(At(-1.5));
+  const deform::StateCost inside = checker_->EvaluateState(StateAt(-1.5));
   EXPECT_TRUE(inside.feasible);
-  EXPECT_TRUE(checker_->IsFeasible(At(-1.5)));
+  EXPECT_TRUE(checker_->IsFeasible(StateAt(-1.5)));
   EXPECT_DOUBLE_EQ(inside.cost, 2.0 * num_points_);
-  EXPECT_EQ(inside.cost, checker_->soft().EvaluateState(At(-1.5)).cost);
+  EXPECT_EQ(inside.cost, checker_->soft().EvaluateState(StateAt(-1.5)).cost);
 }
 
 TEST_F(HybridCostModelTest, ClearanceIsTheSmallerOfExactAndSoft) {
   // Face at x + 0.25, wall at 2: exact distance 1.75 − x; the soft slab ends at −1, 1.25 + x
   // from the face at x − 0.25 (SDF, approximate to a cell).
-  EXPECT_NEAR(checker_->Clearance(At(1.0)), 0.75, 1e-4);
-  EXPECT_LT(checker_->Clearance(At(1.76)), 1e-6);
-  EXPECT_TRUE(checker_->Collides(At(1.76)));
-  EXPECT_FALSE(checker_->Collides(At(-1.5)));  // soft contact is no rigid collision
-  EXPECT_FALSE(checker_->DescribeCollision(At(1.76)).empty());
-  EXPECT_TRUE(checker_->DescribeCollision(At(0.0)).empty());
+  EXPECT_NEAR(checker_->Clearance(StateAt(1.0)), 0.75, 1e-4);
+  EXPECT_LT(checker_->Clearance(StateAt(1.76)), 1e-6);
+  EXPECT_TRUE(checker_->Collides(StateAt(1.76)));
+  EXPECT_FALSE(checker_->Collides(StateAt(-1.5)));  // soft contact is no rigid collision
+  EXPECT_FALSE(checker_->DescribeCollision(StateAt(1.76)).empty());
+  EXPECT_TRUE(checker_->DescribeCollision(StateAt(0.0)).empty());
 }
 
 TEST_F(HybridCostModelTest, PathCostIsInfeasibleThroughRigidParts) {
-  const std::vector<Eigen::VectorXd> through{At(1.5), At(1.8), At(1.5)};
+  const std::vector<Eigen::VectorXd> through{StateAt(1.5), StateAt(1.8), StateAt(1.5)};
   EXPECT_FALSE(checker_->EvaluatePathCost(through, deform::PathCostVariant::kSweptOnce).feasible);
-  const std::vector<Eigen::VectorXd> soft{At(-1.5), At(-1.5)};
+  const std::vector<Eigen::VectorXd> soft{StateAt(-1.5), StateAt(-1.5)};
   const deform::PathCost c = checker_->EvaluatePathCost(soft, deform::PathCostVariant::kPerState);
   EXPECT_TRUE(c.feasible);
   EXPECT_DOUBLE_EQ(c.cost, 2.0 * 2.0 * num_points_);

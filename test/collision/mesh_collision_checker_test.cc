@@ -15,7 +15,7 @@ namespace {
 
 using test::MakeBoxMesh;
 
-Eigen::Isometry3d At(double x, double y = 0.0, double z = 0.0, double yaw = 0.0) {
+Eigen::Isometry3d PoseAt(double x, double y = 0.0, double z = 0.0, double yaw = 0.0) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   X.translation() = Eigen::Vector3d(x, y, z);
@@ -30,32 +30,32 @@ class BoxBoxTest : public ::testing::Test {
 };
 
 TEST_F(BoxBoxTest, SeparatedBoxesAreFreeAtTheAnalyticDistance) {
-  EXPECT_FALSE(checker.Collides(At(0.0)));
-  EXPECT_NEAR(checker.Distance(At(0.0)), 0.5, 1e-9);  // faces at x = 0.5 and x = 1
-  EXPECT_NEAR(checker.Distance(At(0.2)), 0.3, 1e-9);
-  EXPECT_NEAR(checker.Distance(At(0.0, 0.0, 2.0)), std::sqrt(0.5 * 0.5 + 0.5 * 0.5), 1e-9);  // edge to edge
-  EXPECT_DOUBLE_EQ(checker.MaxContactDepth(At(0.0)), 0.0);
+  EXPECT_FALSE(checker.Collides(PoseAt(0.0)));
+  EXPECT_NEAR(checker.Distance(PoseAt(0.0)), 0.5, 1e-9);  // faces at x = 0.5 and x = 1
+  EXPECT_NEAR(checker.Distance(PoseAt(0.2)), 0.3, 1e-9);
+  EXPECT_NEAR(checker.Distance(PoseAt(0.0, 0.0, 2.0)), std::sqrt(0.5 * 0.5 + 0.5 * 0.5), 1e-9);  // edge to edge
+  EXPECT_DOUBLE_EQ(checker.MaxContactDepth(PoseAt(0.0)), 0.0);
 }
 
 TEST_F(BoxBoxTest, OverlappingBoxesCollide) {
-  EXPECT_TRUE(checker.Collides(At(0.6)));            // 0.1 overlap along x
-  EXPECT_TRUE(checker.Collides(At(2.0, 0.0, 1.4)));  // 0.1 overlap along z
-  EXPECT_DOUBLE_EQ(checker.Distance(At(0.6)), 0.0);
-  EXPECT_GT(checker.MaxContactDepth(At(0.6)), 0.0);
-  EXPECT_LE(checker.MaxContactDepth(At(0.6)), 1.0 + 1e-9);  // never deeper than the robot is wide
+  EXPECT_TRUE(checker.Collides(PoseAt(0.6)));            // 0.1 overlap along x
+  EXPECT_TRUE(checker.Collides(PoseAt(2.0, 0.0, 1.4)));  // 0.1 overlap along z
+  EXPECT_DOUBLE_EQ(checker.Distance(PoseAt(0.6)), 0.0);
+  EXPECT_GT(checker.MaxContactDepth(PoseAt(0.6)), 0.0);
+  EXPECT_LE(checker.MaxContactDepth(PoseAt(0.6)), 1.0 + 1e-9);  // never deeper than the robot is wide
 }
 
 TEST_F(BoxBoxTest, RotationDecidesNearTheFace) {
   // At x = 0.4 the face is 0.1 away; rotated 45° about z the cube's corner reaches 0.4 + √0.5.
-  EXPECT_FALSE(checker.Collides(At(0.4)));
-  EXPECT_TRUE(checker.Collides(At(0.4, 0.0, 0.0, M_PI / 4)));
-  EXPECT_NEAR(checker.Distance(At(0.0, 0.0, 0.0, M_PI / 4)), 1.0 - std::sqrt(0.5), 1e-9);
+  EXPECT_FALSE(checker.Collides(PoseAt(0.4)));
+  EXPECT_TRUE(checker.Collides(PoseAt(0.4, 0.0, 0.0, M_PI / 4)));
+  EXPECT_NEAR(checker.Distance(PoseAt(0.0, 0.0, 0.0, M_PI / 4)), 1.0 - std::sqrt(0.5), 1e-9);
 }
 
 TEST_F(BoxBoxTest, SurfaceSemanticsAndNonFinitePoses) {
   // A robot entirely inside a closed box touches no triangle: FCL meshes are surfaces.
-  EXPECT_FALSE(checker.Collides(At(2.0)));
-  Eigen::Isometry3d bad = At(0.0);
+  EXPECT_FALSE(checker.Collides(PoseAt(2.0)));
+  Eigen::Isometry3d bad = PoseAt(0.0);
   bad.translation().x() = std::nan("");
   EXPECT_TRUE(checker.Collides(bad));
   EXPECT_THROW((void)checker.Distance(bad), std::invalid_argument);
@@ -63,9 +63,9 @@ TEST_F(BoxBoxTest, SurfaceSemanticsAndNonFinitePoses) {
 
 TEST(MeshCollisionCheckerTest, EmptyEnvironmentNeverCollides) {
   const MeshCollisionChecker checker(MakeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()), {});
-  EXPECT_FALSE(checker.Collides(At(0.0)));
+  EXPECT_FALSE(checker.Collides(PoseAt(0.0)));
   EXPECT_EQ(checker.num_environment_triangles(), 0u);
-  EXPECT_TRUE(std::isinf(checker.Distance(At(0.0))));
+  EXPECT_TRUE(std::isinf(checker.Distance(PoseAt(0.0))));
 }
 
 TEST(MeshCollisionCheckerTest, RejectsBadMeshes) {

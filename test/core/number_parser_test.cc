@@ -11,10 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include "support/non_finite.h"
+
 namespace pliant::core {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 TEST(ParseDouble, AcceptsDecimalForms) {
   const struct {

@@ -1,4 +1,4 @@
-# Tests of the deform layer (one executable per file).
+# Tests of the deform layer (one executable per file unless PLIANT_UNITY_TESTS).
 pliant_add_test(deform_deformation_voxel_test deformation_voxel_test.cc)
 pliant_add_test(deform_pair_cost_test pair_cost_test.cc)
 pliant_add_test(deform_out_of_bounds_policy_test out_of_bounds_policy_test.cc)

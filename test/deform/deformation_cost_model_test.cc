@@ -18,6 +18,7 @@
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 #include "support/test_scenes.h"
 
 namespace pliant::deform {
@@ -28,9 +29,8 @@ using grid::GridIndex;
 using Grid = grid::VoxelGrid<DeformationVoxel>;
 using test::MatrixNear;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr OutOfBoundsPolicy kPolicies[] = {OutOfBoundsPolicy::kFree, OutOfBoundsPolicy::kRigid,
-                                           OutOfBoundsPolicy::kInfeasible};
+using test::kNaN;
+using test::kOutOfBoundsPolicies;
 
 using test::At;
 using test::MakeModel;
@@ -189,7 +189,7 @@ TEST(DeformationCostModel, InfiniteSensitivityCellsFollowThePairRule) {
 
 TEST(DeformationCostModel, NonFinitePoseIsInfeasibleUnderEveryPolicy) {
   const OobFixture f;
-  for (OutOfBoundsPolicy policy : kPolicies) {
+  for (OutOfBoundsPolicy policy : kOutOfBoundsPolicies) {
     const DeformationCostModel model = f.Model(DeformationVoxel::Empty(), policy);
     Eigen::Isometry3d nan_pose = f.pose;
     nan_pose.translation().y() = kNaN;
@@ -261,7 +261,7 @@ TEST(DeformationCostModel, EvaluateStateMatchesReferenceOnThesisScenes) {
                         {"triple-wall 2", test::TripleWall(2), false},
                         {"triple-wall 3", test::TripleWall(3), false}};
   for (const Case& c : cases) {
-    for (OutOfBoundsPolicy policy : kPolicies) {
+    for (OutOfBoundsPolicy policy : kOutOfBoundsPolicies) {
       const DeformationCostModel model = MakeModel(c.scene, policy);
       core::Rng rng(1234);
       int compared = 0, skipped = 0, feasible = 0, paying = 0;
@@ -417,7 +417,7 @@ TEST(DeformationCostModel, CostIsInvariantToWholeCellTranslationsInAUniformRegio
 
 TEST(DeformationCostModel, CostEqualsTheSumOfContactCosts) {
   for (const test::TestScene& scene : {test::CubeWall(false), test::TripleWall(3), test::TripleWall(1)}) {
-    for (OutOfBoundsPolicy policy : kPolicies) {
+    for (OutOfBoundsPolicy policy : kOutOfBoundsPolicies) {
       const DeformationCostModel model = MakeModel(scene, policy);
       const GridGeometry& g = scene.environment->geometry();
       core::Rng rng(31);

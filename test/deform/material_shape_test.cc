@@ -13,6 +13,7 @@
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 
 namespace pliant::deform {
 namespace {
@@ -21,7 +22,7 @@ using grid::GridGeometry;
 using grid::GridIndex;
 using Grid = grid::VoxelGrid<DeformationVoxel>;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test::kNaN;
 const DeformationVoxel kSoft{0.5f, 0.5f, 1};
 
 MaterialShape Box(const Eigen::Vector3d& centre, const Eigen::Vector3d& size, const DeformationVoxel& m,

@@ -21,7 +21,7 @@ using grid::GridIndex;
 using Env = grid::VoxelGrid<DeformationVoxel>;
 
 constexpr double kRes = 0.01;
-const DeformationVoxel kSoft{0.5f, 1.0f, 1};
+const DeformationVoxel kSoftObject{0.5f, 1.0f, 1};
 
 std::shared_ptr<Env> MakeEnv(int n = 12) {
   return std::make_shared<Env>(grid::GridGeometry(Eigen::Isometry3d::Identity(), kRes, GridIndex(n, n, n)),
@@ -46,7 +46,7 @@ std::vector<Eigen::Vector3d> Column(int x, int y, int z_top, int z_bottom) {
 // A soft 8×8×8 block (cells 2..9) in a 12³ grid.
 std::shared_ptr<Env> SoftBlock() {
   auto env = MakeEnv();
-  Fill(*env, {2, 2, 2}, {9, 9, 9}, kSoft);
+  Fill(*env, {2, 2, 2}, {9, 9, 9}, kSoftObject);
   return env;
 }
 
@@ -76,7 +76,7 @@ TEST(ObjectSurfaces, ProbePartwayIntoSoftBlockIsNoPuncture) {
   EXPECT_EQ(p.removed_voxels, 5);
   EXPECT_FALSE(p.punctured());
   // The environment grid itself is untouched.
-  EXPECT_EQ(s.environment().at({5, 5, 5}), kSoft);
+  EXPECT_EQ(s.environment().at({5, 5, 5}), kSoftObject);
 }
 
 TEST(ObjectSurfaces, CarvingStraightThroughIsOneHole) {
@@ -148,7 +148,7 @@ TEST(ObjectSurfaces, ObjectWithAHoleIsNotPuncturedByItsOwnShape) {
 
 TEST(ObjectSurfaces, OnlyCarvedObjectsAreEvaluatedAndRigidOnesAreNotTracked) {
   auto env = MakeEnv(20);
-  Fill(*env, {1, 1, 1}, {6, 6, 6}, kSoft);
+  Fill(*env, {1, 1, 1}, {6, 6, 6}, kSoftObject);
   Fill(*env, {8, 1, 1}, {13, 6, 6}, DeformationVoxel{0.2f, 3.0f, 7});
   Fill(*env, {15, 1, 1}, {18, 6, 6}, DeformationVoxel::Rigid(1.0f, 9));
   ObjectSurfaces s(env);
@@ -204,7 +204,7 @@ TEST(ObjectSurfaces, CarvesWithAPosedPointBody) {
 // step by step into a block with a cavity, each step a copy of the last, as in a planner tree.
 TEST(ObjectSurfaces, FastPathAgreesWithFullComputation) {
   auto env = MakeEnv(14);
-  Fill(*env, {2, 2, 2}, {11, 11, 11}, kSoft);
+  Fill(*env, {2, 2, 2}, {11, 11, 11}, kSoftObject);
   Fill(*env, {6, 6, 5}, {7, 7, 6}, DeformationVoxel::Empty());
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -241,7 +241,7 @@ TEST(ObjectSurfaces, FastPathAgreesWithFullComputation) {
 
 TEST(ObjectSurfaces, BorderCellsAreSurface) {
   auto env = MakeEnv(4);
-  Fill(*env, {0, 0, 0}, {3, 3, 3}, kSoft);
+  Fill(*env, {0, 0, 0}, {3, 3, 3}, kSoftObject);
   const ObjectSurfaces s(env);
   EXPECT_EQ(s.SurfaceVoxels(1).size(), 64u - 8u);
 }

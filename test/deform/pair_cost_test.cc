@@ -12,10 +12,12 @@
 
 #include <pliant/core/random.h>
 
+#include "support/non_finite.h"
+
 namespace pliant::deform {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using test::kInfFloat;
 
 DeformationVoxel V(float d, float s) { return DeformationVoxel{d, s, 0}; }
 
@@ -27,7 +29,7 @@ std::vector<float> Deformabilities() {
   for (int i = 1; i < 100; ++i) d.push_back(static_cast<float>(i) / 100.0f);
   return d;
 }
-std::vector<float> Sensitivities() { return {0.0f, 1.0f, 0.5f, 0.7f, 2.0f, 0.123f, 1e-6f, 1e6f, kInf}; }
+std::vector<float> Sensitivities() { return {0.0f, 1.0f, 0.5f, 0.7f, 2.0f, 0.123f, 1e-6f, 1e6f, kInfFloat}; }
 
 TEST(PairCost, RigidAgainstRigidIsInfeasibleWhateverTheSensitivities) {
   // The rigid–rigid test comes first: even S = 0 ("empty" rigid cells) is infeasible.
@@ -64,8 +66,8 @@ TEST(PairCost, ZeroSensitivityIsNotFreeOnlyEmptySpaceIs) {
 
 TEST(PairCost, EmptySpaceAgainstAnythingCostsNothing) {
   const DeformationVoxel empty = DeformationVoxel::Empty();
-  for (const DeformationVoxel& other : {V(0, 1), V(0, kInf), V(0, 0), V(0.5f, 0.5f), V(1, kInf), V(0.3f, kInf),
-                                        V(1, 0), V(1e-20f, 3)}) {
+  for (const DeformationVoxel& other :
+       {V(0, 1), V(0, kInfFloat), V(0, 0), V(0.5f, 0.5f), V(1, kInfFloat), V(0.3f, kInfFloat), V(1, 0), V(1e-20f, 3)}) {
     EXPECT_EQ(PairCost(empty, other), std::optional<double>(0.0));
     EXPECT_EQ(PairCost(other, empty), std::optional<double>(0.0));
   }
@@ -74,8 +76,8 @@ TEST(PairCost, EmptySpaceAgainstAnythingCostsNothing) {
 TEST(PairCost, RigidEnvironmentAndSoftBodyCostsExactlyTheBodySensitivity) {
   for (float dr : Deformabilities())
     for (float sr : Sensitivities()) {
-      if (sr == kInf) continue;  // infeasible, tested below
-      for (float se : {1.0f, 0.5f, 3.0f, kInf}) {
+      if (sr == kInfFloat) continue;  // infeasible, tested below
+      for (float se : {1.0f, 0.5f, 3.0f, kInfFloat}) {
         const std::optional<double> c = PairCost(V(0, se), V(dr, sr));
         ASSERT_TRUE(c.has_value());
         EXPECT_EQ(*c, static_cast<double>(sr)) << "D_r " << dr << " S_r " << sr << " S_e " << se;
@@ -86,8 +88,8 @@ TEST(PairCost, RigidEnvironmentAndSoftBodyCostsExactlyTheBodySensitivity) {
 TEST(PairCost, SoftEnvironmentAndRigidBodyCostsExactlyTheEnvironmentSensitivity) {
   for (float de : Deformabilities())
     for (float se : Sensitivities()) {
-      if (se == kInf) continue;
-      for (float sr : {1.0f, 0.5f, 3.0f, kInf}) {
+      if (se == kInfFloat) continue;
+      for (float sr : {1.0f, 0.5f, 3.0f, kInfFloat}) {
         const std::optional<double> c = PairCost(V(de, se), V(0, sr));
         ASSERT_TRUE(c.has_value());
         EXPECT_EQ(*c, static_cast<double>(se)) << "D_e " << de << " S_e " << se << " S_r " << sr;
@@ -135,17 +137,19 @@ TEST(PairCost, IsSymmetric) {
 TEST(PairCost, InfiniteSensitivityOnADeformableSideIsInfeasible) {
   for (float d : {1e-6f, 0.01f, 0.5f, 1.0f})
     for (float other_d : {0.0f, 0.3f, 1.0f})
-      for (float other_s : {1e-3f, 1.0f, kInf}) {
-        EXPECT_FALSE(PairCost(V(d, kInf), V(other_d, other_s)).has_value()) << d << " " << other_d << " " << other_s;
-        EXPECT_FALSE(PairCost(V(other_d, other_s), V(d, kInf)).has_value()) << d << " " << other_d << " " << other_s;
+      for (float other_s : {1e-3f, 1.0f, kInfFloat}) {
+        EXPECT_FALSE(PairCost(V(d, kInfFloat), V(other_d, other_s)).has_value())
+            << d << " " << other_d << " " << other_s;
+        EXPECT_FALSE(PairCost(V(other_d, other_s), V(d, kInfFloat)).has_value())
+            << d << " " << other_d << " " << other_s;
       }
 }
 
 TEST(PairCost, InfiniteSensitivityOnARigidSideCostsTheSoftSide) {
   // A rigid voxel never deforms, so its weight D/(D_e+D_r) is 0 and its S does not matter.
-  EXPECT_EQ(PairCost(V(0, kInf), V(0.5f, 0.7f)), std::optional<double>(0.7f));
-  EXPECT_EQ(PairCost(V(0.4f, 0.3f), V(0, kInf)), std::optional<double>(0.3f));
-  EXPECT_EQ(PairCost(V(0, kInf), V(0.01f, 2.0f)), std::optional<double>(2.0));
+  EXPECT_EQ(PairCost(V(0, kInfFloat), V(0.5f, 0.7f)), std::optional<double>(0.7f));
+  EXPECT_EQ(PairCost(V(0.4f, 0.3f), V(0, kInfFloat)), std::optional<double>(0.3f));
+  EXPECT_EQ(PairCost(V(0, kInfFloat), V(0.01f, 2.0f)), std::optional<double>(2.0));
 }
 
 TEST(PairCost, SubnormalDeformabilitiesAreNotMistakenForInfinite) {

@@ -28,11 +28,7 @@ using Grid = grid::VoxelGrid<DeformationVoxel>;
 const DeformationVoxel kSoftWall{0.5f, 0.5f, 1};
 const DeformationVoxel kRigidBody{0.0f, 1.0f, 0};
 
-Eigen::Isometry3d At(const Eigen::Vector3d& p) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.translation() = p;
-  return X;
-}
+using test::At;
 
 // A 10×3×3 grid of 1 m cells; `wall` fills cells x ∈ [4, 7) (a 3-cell slab) or the given range.
 std::shared_ptr<Grid> SlabEnvironment(const DeformationVoxel& wall, int lo = 4, int hi = 7) {

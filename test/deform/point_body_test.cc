@@ -11,6 +11,7 @@
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 #include "support/test_scenes.h"
 
 namespace pliant::deform {
@@ -18,7 +19,7 @@ namespace {
 
 using test::MatrixNear;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test::kNaN;
 const DeformationVoxel kShell{0.5f, 1.0f, 0};
 const DeformationVoxel kCore{0.0f, 2.0f, 0};
 

@@ -29,8 +29,7 @@ namespace {
 using internal::StateKernelPath;
 using Grid = grid::VoxelGrid<DeformationVoxel>;
 
-constexpr OutOfBoundsPolicy kPolicies[] = {OutOfBoundsPolicy::kFree, OutOfBoundsPolicy::kRigid,
-                                           OutOfBoundsPolicy::kInfeasible};
+using test::kOutOfBoundsPolicies;
 
 /// A scene, and a box from which random body positions are drawn (reaching outside the grid).
 struct KernelScene {
@@ -151,7 +150,7 @@ TEST(StateCostKernel, UnavailablePathThrows) {
 TEST(StateCostKernel, SimdPathsMatchScalarReferenceThroughBroadPhase) {
   int compared = 0, feasible = 0, infeasible = 0;
   for (const KernelScene& s : Scenes()) {
-    for (OutOfBoundsPolicy policy : kPolicies) {
+    for (OutOfBoundsPolicy policy : kOutOfBoundsPolicies) {
       const DeformationCostModel model = test::MakeModel(s.scene, policy);
       core::Rng rng(11);
       for (int k = 0; k < 300; ++k) {
@@ -176,7 +175,7 @@ TEST(StateCostKernel, SimdPathsMatchScalarReferenceThroughBroadPhase) {
 TEST(StateCostKernel, SimdPathsMatchScalarReferenceOnAllPoints) {
   int with_cost = 0;
   for (const KernelScene& s : Scenes()) {
-    for (OutOfBoundsPolicy policy : kPolicies) {
+    for (OutOfBoundsPolicy policy : kOutOfBoundsPolicies) {
       const DeformationCostModel model = test::MakeModel(s.scene, policy);
       core::Rng rng(12);
       for (int k = 0; k < 300; ++k) {

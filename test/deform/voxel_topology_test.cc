@@ -16,11 +16,11 @@ namespace pliant::deform {
 namespace {
 
 // A binary box, x fastest.
-struct Box {
+struct CellMask {
   Eigen::Vector3i dims;
   std::vector<std::uint8_t> cells;
 
-  explicit Box(const Eigen::Vector3i& d, std::uint8_t fill = 0)
+  explicit CellMask(const Eigen::Vector3i& d, std::uint8_t fill = 0)
       : dims(d), cells(static_cast<std::size_t>(d.prod()), fill) {}
   std::uint8_t& at(int x, int y, int z) { return cells[static_cast<std::size_t>(x + dims.x() * (y + dims.y() * z))]; }
   void Fill(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, std::uint8_t value) {  // inclusive
@@ -33,7 +33,7 @@ struct Box {
 VoxelTopology Topo(int components, int holes, int voids) { return VoxelTopology{components, holes, voids}; }
 
 // Both Euler adjacencies and, for well-composed sets, Chen–Rong must give `expected`.
-void ExpectAllMethods(const Box& b, const VoxelTopology& expected) {
+void ExpectAllMethods(const CellMask& b, const VoxelTopology& expected) {
   ASSERT_TRUE(IsWellComposed(b.dims, b.cells));
   const VoxelTopology face = ComputeVoxelTopology(b.dims, b.cells, VoxelAdjacency::kFace);
   const VoxelTopology vertex = ComputeVoxelTopology(b.dims, b.cells, VoxelAdjacency::kVertex);
@@ -45,27 +45,27 @@ void ExpectAllMethods(const Box& b, const VoxelTopology& expected) {
 }
 
 TEST(VoxelTopology, EmptyAndSingleVoxel) {
-  ExpectAllMethods(Box({3, 3, 3}), Topo(0, 0, 0));
-  Box one({1, 1, 1}, 1);
+  ExpectAllMethods(CellMask({3, 3, 3}), Topo(0, 0, 0));
+  CellMask one({1, 1, 1}, 1);
   ExpectAllMethods(one, Topo(1, 0, 0));
 }
 
-TEST(VoxelTopology, SolidCubeHasNoHoleNoVoid) { ExpectAllMethods(Box({5, 5, 5}, 1), Topo(1, 0, 0)); }
+TEST(VoxelTopology, SolidCubeHasNoHoleNoVoid) { ExpectAllMethods(CellMask({5, 5, 5}, 1), Topo(1, 0, 0)); }
 
 TEST(VoxelTopology, StraightTunnelIsOneHole) {
-  Box b({5, 5, 5}, 1);
+  CellMask b({5, 5, 5}, 1);
   b.Fill({2, 2, 0}, {2, 2, 4}, 0);
   ExpectAllMethods(b, Topo(1, 1, 0));
 }
 
 TEST(VoxelTopology, HollowCubeIsOneVoid) {
-  Box b({5, 5, 5}, 1);
+  CellMask b({5, 5, 5}, 1);
   b.Fill({1, 1, 1}, {3, 3, 3}, 0);
   ExpectAllMethods(b, Topo(1, 0, 1));
 }
 
 TEST(VoxelTopology, TwoTunnelsAreTwoHoles) {
-  Box b({7, 5, 5}, 1);
+  CellMask b({7, 5, 5}, 1);
   b.Fill({2, 2, 0}, {2, 2, 4}, 0);
   b.Fill({4, 2, 0}, {4, 2, 4}, 0);
   ExpectAllMethods(b, Topo(1, 2, 0));
@@ -76,7 +76,7 @@ TEST(VoxelTopology, TwoTunnelsAreTwoHoles) {
 // channel is a star with 6 exits, and a solid minus a tree-like channel with k exits has genus k − 1.
 // (Counting only the three axis tunnels would say 3.)
 TEST(VoxelTopology, BlockMinusItsThreeCentreAxesHasGenusFive) {
-  Box b({3, 3, 3}, 1);
+  CellMask b({3, 3, 3}, 1);
   b.Fill({1, 1, 0}, {1, 1, 2}, 0);
   b.Fill({1, 0, 1}, {1, 2, 1}, 0);
   b.Fill({0, 1, 1}, {2, 1, 1}, 0);
@@ -84,10 +84,10 @@ TEST(VoxelTopology, BlockMinusItsThreeCentreAxesHasGenusFive) {
 }
 
 TEST(VoxelTopology, SquareRingIsOneHole) {
-  Box b({5, 5, 1}, 1);
+  CellMask b({5, 5, 1}, 1);
   b.Fill({1, 1, 0}, {3, 3, 0}, 0);
   ExpectAllMethods(b, Topo(1, 1, 0));
-  Box thick({9, 9, 3}, 1);
+  CellMask thick({9, 9, 3}, 1);
   thick.Fill({3, 3, 0}, {5, 5, 2}, 0);
   ExpectAllMethods(thick, Topo(1, 1, 0));
 }
@@ -95,7 +95,7 @@ TEST(VoxelTopology, SquareRingIsOneHole) {
 // A hollow ring (thick torus shell): two independent loops (around the ring and around its tube),
 // one cavity — the boundary is two tori, and b1 is the sum of their genera.
 TEST(VoxelTopology, HollowRingHasTwoHolesAndOneVoid) {
-  Box b({9, 9, 5}, 1);
+  CellMask b({9, 9, 5}, 1);
   b.Fill({3, 3, 0}, {5, 5, 4}, 0);
   for (int y = 0; y < 9; ++y)
     for (int x = 0; x < 9; ++x)
@@ -104,12 +104,12 @@ TEST(VoxelTopology, HollowRingHasTwoHolesAndOneVoid) {
 }
 
 TEST(VoxelTopology, SeparateCubesAreSeparateComponents) {
-  Box b({7, 3, 3}, 0);
+  CellMask b({7, 3, 3}, 0);
   b.Fill({0, 0, 0}, {2, 2, 2}, 1);
   b.Fill({4, 0, 0}, {6, 2, 2}, 1);
   ExpectAllMethods(b, Topo(2, 0, 0));
   // One of them hollow and one with a tunnel: the counts add up per piece.
-  Box c({11, 5, 5}, 0);
+  CellMask c({11, 5, 5}, 0);
   c.Fill({0, 0, 0}, {4, 4, 4}, 1);
   c.Fill({1, 1, 1}, {3, 3, 3}, 0);
   c.Fill({6, 0, 0}, {10, 4, 4}, 1);
@@ -118,7 +118,7 @@ TEST(VoxelTopology, SeparateCubesAreSeparateComponents) {
 }
 
 TEST(VoxelTopology, AdjacencyDecidesDiagonalContacts) {
-  Box edge({2, 2, 1}, 0);  // two cells sharing an edge
+  CellMask edge({2, 2, 1}, 0);  // two cells sharing an edge
   edge.at(0, 0, 0) = 1;
   edge.at(1, 1, 0) = 1;
   EXPECT_FALSE(IsWellComposed(edge.dims, edge.cells));
@@ -126,21 +126,21 @@ TEST(VoxelTopology, AdjacencyDecidesDiagonalContacts) {
   EXPECT_EQ(ComputeVoxelTopology(edge.dims, edge.cells, VoxelAdjacency::kVertex), Topo(1, 0, 0));
   PLIANT_EXPECT_INVALID_ARGUMENT(ComputeVoxelTopologyChenRong(edge.dims, edge.cells), "not well-composed");
 
-  Box corner({2, 2, 2}, 0);  // two cells sharing a corner
+  CellMask corner({2, 2, 2}, 0);  // two cells sharing a corner
   corner.at(0, 0, 0) = 1;
   corner.at(1, 1, 1) = 1;
   EXPECT_FALSE(IsWellComposed(corner.dims, corner.cells));
   EXPECT_EQ(ComputeVoxelTopology(corner.dims, corner.cells, VoxelAdjacency::kVertex), Topo(1, 0, 0));
 
   // A ring of four cells closed only through diagonal contacts: a loop for 26-adjacency only.
-  Box diamond({3, 3, 1}, 0);
+  CellMask diamond({3, 3, 1}, 0);
   diamond.at(1, 0, 0) = diamond.at(0, 1, 0) = diamond.at(2, 1, 0) = diamond.at(1, 2, 0) = 1;
   EXPECT_EQ(ComputeVoxelTopology(diamond.dims, diamond.cells, VoxelAdjacency::kFace), Topo(4, 0, 0));
   EXPECT_EQ(ComputeVoxelTopology(diamond.dims, diamond.cells, VoxelAdjacency::kVertex), Topo(1, 1, 0));
 
   // A cavity whose only way out is a corner: sealed for kVertex (6-connected background), open
   // for kFace (26-connected background).
-  Box sealed({4, 4, 4}, 1);
+  CellMask sealed({4, 4, 4}, 1);
   sealed.at(1, 1, 1) = sealed.at(2, 2, 2) = sealed.at(3, 3, 3) = 0;
   EXPECT_EQ(ComputeVoxelTopology(sealed.dims, sealed.cells, VoxelAdjacency::kVertex).voids, 2);
   EXPECT_EQ(ComputeVoxelTopology(sealed.dims, sealed.cells, VoxelAdjacency::kFace).voids, 0);
@@ -184,7 +184,7 @@ TEST(VoxelTopology, RemovingSimpleVoxelsKeepsTopology) {
   std::mt19937 rng(42);
   int simple = 0, not_simple = 0;
   for (int trial = 0; trial < 4000; ++trial) {
-    Box x({5, 5, 5});
+    CellMask x({5, 5, 5});
     std::bernoulli_distribution bit(std::uniform_real_distribution<double>(0.3, 0.8)(rng));
     for (auto& c : x.cells) c = bit(rng);
     x.at(2, 2, 2) = 1;
@@ -208,8 +208,8 @@ TEST(VoxelTopology, RemovingSimpleVoxelsKeepsTopology) {
 // The complement Y of X in a box one cell larger, taken with the other adjacency, satisfies
 // (Alexander duality, with the ball outside the box removed): b0(Y) = b2(X) + 1, b1(Y) = b1(X),
 // b2(Y) = b0(X). This checks the Euler method on sets that are not well-composed too.
-Box Complement(const Box& x) {
-  Box y(x.dims + Eigen::Vector3i::Constant(2), 1);
+CellMask Complement(const CellMask& x) {
+  CellMask y(x.dims + Eigen::Vector3i::Constant(2), 1);
   for (int k = 0; k < x.dims.z(); ++k)
     for (int j = 0; j < x.dims.y(); ++j)
       for (int i = 0; i < x.dims.x(); ++i)
@@ -223,10 +223,10 @@ TEST(VoxelTopology, RandomSetsAgreeAcrossMethods) {
   for (int trial = 0; trial < 3000; ++trial) {
     const int n = 3 + trial % 3;
     const double density = std::uniform_real_distribution<double>(0.3, 0.9)(rng);
-    Box x({n, n, n});
+    CellMask x({n, n, n});
     std::bernoulli_distribution bit(density);
     for (auto& c : x.cells) c = bit(rng);
-    const Box y = Complement(x);
+    const CellMask y = Complement(x);
     for (const VoxelAdjacency a : {VoxelAdjacency::kFace, VoxelAdjacency::kVertex}) {
       const VoxelAdjacency other = a == VoxelAdjacency::kFace ? VoxelAdjacency::kVertex : VoxelAdjacency::kFace;
       const VoxelTopology tx = ComputeVoxelTopology(x.dims, x.cells, a);

@@ -1,4 +1,4 @@
-# Tests of the grid layer (one executable per file).
+# Tests of the grid layer (one executable per file unless PLIANT_UNITY_TESTS).
 pliant_add_test(grid_geometry_test grid_geometry_test.cc)
 pliant_add_test(grid_voxel_grid_test voxel_grid_test.cc)
 pliant_add_test(grid_distance_transform_test distance_transform_test.cc)

@@ -12,12 +12,14 @@
 
 #include <pliant/core/random.h>
 
+#include "support/occupancy_mask.h"
+
 namespace pliant::grid {
 namespace {
 
 using Mask = VoxelGrid<std::uint8_t>;
 
-bool Occupied(std::uint8_t v) { return v != 0; }
+using test::Occupied;
 
 Mask EmptyMask(const GridIndex& dims) { return Mask(GridGeometry(Eigen::Isometry3d::Identity(), 1.0, dims), 0); }
 

@@ -12,11 +12,12 @@
 #include <pliant/core/random.h>
 
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 
 namespace pliant::grid {
 namespace {
 
-constexpr float kInf = std::numeric_limits<float>::infinity();
+using test::kInfFloat;
 
 // min over seeds of the integer squared distance, by exhaustive search.
 std::vector<float> BruteForce(const GridIndex& dims, const std::vector<std::uint8_t>& seeds) {
@@ -24,7 +25,7 @@ std::vector<float> BruteForce(const GridIndex& dims, const std::vector<std::uint
   std::vector<GridIndex> seed_cells;
   for (std::int64_t i = 0; i < g.num_cells(); ++i)
     if (seeds[static_cast<std::size_t>(i)]) seed_cells.push_back(g.IndexOf(i));
-  std::vector<float> out(seeds.size(), kInf);
+  std::vector<float> out(seeds.size(), kInfFloat);
   for (std::int64_t i = 0; i < g.num_cells(); ++i) {
     const GridIndex c = g.IndexOf(i);
     std::int64_t best = std::numeric_limits<std::int64_t>::max();
@@ -66,7 +67,7 @@ TEST(SquaredDistanceToSeeds, NoSeedsIsInfiniteEverywhere) {
   for (const GridIndex& dims : {GridIndex(4, 3, 2), GridIndex(1, 1, 1), GridIndex(1, 6, 1)}) {
     const std::vector<float> d =
         SquaredDistanceToSeeds(dims, std::vector<std::uint8_t>(static_cast<std::size_t>(dims.prod()), 0), 2);
-    for (float v : d) EXPECT_EQ(v, kInf);
+    for (float v : d) EXPECT_EQ(v, kInfFloat);
   }
 }
 

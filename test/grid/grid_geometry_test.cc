@@ -10,14 +10,15 @@
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 
 namespace pliant::grid {
 namespace {
 
 using test::MatrixNear;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
+using test::kNaN;
 
 Eigen::Isometry3d RotatedPose() {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();

@@ -13,6 +13,7 @@
 
 #include "support/eigen_test_helpers.h"
 #include "support/expect_throws_message.h"
+#include "support/occupancy_mask.h"
 
 namespace pliant::grid {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 using Mask = VoxelGrid<std::uint8_t>;
 using test::MatrixNear;
 
-bool Occupied(std::uint8_t v) { return v != 0; }
+using test::Occupied;
 
 // 10×4×3 grid of 0.1 m with cells x ∈ {lo, ..., hi − 1} occupied (a slab across y and z).
 Mask Slab(int lo, int hi, const Eigen::Isometry3d& X_WG = Eigen::Isometry3d::Identity()) {

@@ -25,10 +25,7 @@
 namespace pliant::io {
 namespace {
 
-template <typename F>
-std::string ErrorOf(F&& f) {
-  return test::ConfigErrorOf(std::forward<F>(f));
-}
+using test::ConfigErrorOf;
 
 // An inline scenario (lines 1-23) ...
 const char* const kScenario = test::kMinimalScenario;
@@ -50,12 +47,12 @@ std::string Config(const std::string& planner_lines = "", const std::string& ben
   return std::string(kScenario) + bench + planner_lines;
 }
 
-BenchmarkConfig Parse(const std::string& text, const std::vector<std::string>& overrides = {}) {
+BenchmarkConfig ParseBench(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return ParseBenchmarkConfig(text, "bench.cfg", overrides, kKnown);
 }
 
 TEST(BenchmarkConfig, ReadsOmplAppKeysAndDefaults) {
-  const BenchmarkConfig c = Parse(Config());
+  const BenchmarkConfig c = ParseBench(Config());
   EXPECT_EQ(c.source, "bench.cfg");
   EXPECT_EQ(c.benchmark.time_limit, 2.5);
   EXPECT_EQ(c.benchmark.mem_limit, 1024.0);
@@ -75,10 +72,11 @@ TEST(BenchmarkConfig, ReadsOmplAppKeysAndDefaults) {
 }
 
 TEST(BenchmarkConfig, ReadsPliantKeys) {
-  const BenchmarkConfig c = Parse(Config("",
-                                         "pliant.objective = weighted\npliant.p = 0.25\npliant.variant = per_state\n"
-                                         "pliant.seed = 42\npliant.grace = 3\nsave_paths = best\nsimplify = 0\n"
-                                         "output = logs\n"));
+  const BenchmarkConfig c =
+      ParseBench(Config("",
+                        "pliant.objective = weighted\npliant.p = 0.25\npliant.variant = per_state\n"
+                        "pliant.seed = 42\npliant.grace = 3\nsave_paths = best\nsimplify = 0\n"
+                        "output = logs\n"));
   EXPECT_EQ(c.benchmark.objective, "weighted");
   EXPECT_EQ(c.benchmark.p, 0.25);
   EXPECT_EQ(c.benchmark.variant, "per_state");
@@ -89,13 +87,13 @@ TEST(BenchmarkConfig, ReadsPliantKeys) {
 }
 
 TEST(BenchmarkConfig, ReadsTheLearnedObjectiveKeys) {
-  const BenchmarkConfig c = Parse(Config("",
-                                         "pliant.sensitivities = learned/s.ens\npliant.risk = cvar\n"
-                                         "pliant.cvar_alpha = 0.25\n"));
+  const BenchmarkConfig c = ParseBench(Config("",
+                                              "pliant.sensitivities = learned/s.ens\npliant.risk = cvar\n"
+                                              "pliant.cvar_alpha = 0.25\n"));
   EXPECT_EQ(c.benchmark.sensitivities, "learned/s.ens") << "relative to the config's folder";
   EXPECT_EQ(c.benchmark.risk, "cvar");
   EXPECT_EQ(c.benchmark.cvar_alpha, 0.25);
-  const BenchmarkConfig d = Parse(Config());
+  const BenchmarkConfig d = ParseBench(Config());
   EXPECT_TRUE(d.benchmark.sensitivities.empty());
   EXPECT_EQ(d.benchmark.risk, "mean");
   EXPECT_EQ(d.benchmark.cvar_alpha, 0.1);
@@ -116,21 +114,21 @@ TEST(BenchmarkConfigErrors, LearnedObjectiveKeysNeedEachOtherAndTheWeightedObjec
   };
   for (const auto& [lines, message] : cases) {
     const std::string& config_lines = lines;  // C++17 lambdas cannot capture a structured binding
-    const std::string m = ErrorOf([&] { Parse(Config("", config_lines)); });
+    const std::string m = ConfigErrorOf([&] { ParseBench(Config("", config_lines)); });
     EXPECT_NE(m.find(message), std::string::npos) << lines << "\n" << m;
   }
 }
 
 TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
   const BenchmarkConfig c =
-      Parse(Config("trrt.range = 0.1\n"                               // 30: the last trrt (line 29)
-                   "rrtstar.range = 0.2\n"                            // 31: creates an rrtstar
-                   "rrtstar.name = RRTstar_a\n"                       // 32
-                   "rrtstar =\n"                                      // 33: a second rrtstar
-                   "rrtstar.name = RRTstar_b\n"                       // 34
-                   "rrtstar.range = 0.3\n"                            // 35
-                   "problem.longest_valid_segment_fraction = 0.02\n"  // 36: for the most recent config
-                   "trrt.init_temperature = 50\n"));                  // 37: still the first trrt
+      ParseBench(Config("trrt.range = 0.1\n"                               // 30: the last trrt (line 29)
+                        "rrtstar.range = 0.2\n"                            // 31: creates an rrtstar
+                        "rrtstar.name = RRTstar_a\n"                       // 32
+                        "rrtstar =\n"                                      // 33: a second rrtstar
+                        "rrtstar.name = RRTstar_b\n"                       // 34
+                        "rrtstar.range = 0.3\n"                            // 35
+                        "problem.longest_valid_segment_fraction = 0.02\n"  // 36: for the most recent config
+                        "trrt.init_temperature = 50\n"));                  // 37: still the first trrt
   ASSERT_EQ(c.planners.size(), 3u);
   const BenchmarkPlanner& trrt = c.planners[0];
   EXPECT_EQ(trrt.planner, "trrt");
@@ -156,12 +154,12 @@ TEST(BenchmarkConfig, PlannerLinesFollowOmplAppRules) {
 }
 
 TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
-  const BenchmarkConfig c = Parse(Config("trrt.pliant.p = 0\n"            // 30: the trrt of line 29
-                                         "rrtstar =\n"                    // 31
-                                         "rrtstar.name = RRTstar_p0.1\n"  // 32
-                                         "rrtstar.pliant.p = 0.1\n"       // 33
-                                         "rrtstar =\n"),                  // 34: no pliant.p
-                                  {"planner:trrt.pliant.p=1"});           // an override replaces line 30
+  const BenchmarkConfig c = ParseBench(Config("trrt.pliant.p = 0\n"            // 30: the trrt of line 29
+                                              "rrtstar =\n"                    // 31
+                                              "rrtstar.name = RRTstar_p0.1\n"  // 32
+                                              "rrtstar.pliant.p = 0.1\n"       // 33
+                                              "rrtstar =\n"),                  // 34: no pliant.p
+                                       {"planner:trrt.pliant.p=1"});           // an override replaces line 30
   ASSERT_EQ(c.planners.size(), 3u);
   EXPECT_EQ(c.planners[0].p, 1.0);
   EXPECT_EQ(c.planners[1].p, 0.1);
@@ -174,7 +172,7 @@ TEST(BenchmarkConfig, PerPlannerParetoWeightAppliesToItsConfigOnly) {
 TEST(BenchmarkConfig, ProblemKeyBeforeAnyPlannerGoesToTheNextOne) {
   std::string text = Config();
   text.replace(text.find("trrt =\n"), 7, "problem.objective.threshold = 3\ntrrt =\n");
-  const BenchmarkConfig c = Parse(text);
+  const BenchmarkConfig c = ParseBench(text);
   ASSERT_EQ(c.planners.size(), 1u);
   ASSERT_EQ(c.planners[0].context.size(), 1u);
   EXPECT_EQ(c.planners[0].context[0].key, "objective.threshold");
@@ -267,14 +265,14 @@ TEST(BenchmarkConfig, RunSeedIsDeterministicDistinctAndPositive) {
 // ------------------------------------------------------------------------------ bad input
 
 TEST(BenchmarkConfigErrors, UnknownBenchmarkKeyNamesFileLineKeyAndValue) {
-  const std::string m = ErrorOf([] { Parse(Config("", "max_time = 3\n")); });
+  const std::string m = ConfigErrorOf([] { ParseBench(Config("", "max_time = 3\n")); });
   EXPECT_NE(m.find("bench.cfg:28: [benchmark] max_time = '3': unknown key"), std::string::npos) << m;
 }
 
 TEST(BenchmarkConfigErrors, MissingRequiredKey) {
   std::string text = Config();
   text.erase(text.find("run_count = 7\n"), 14);
-  const std::string m = ErrorOf([&] { Parse(text); });
+  const std::string m = ConfigErrorOf([&] { ParseBench(text); });
   EXPECT_NE(m.find("[benchmark] is missing required key 'run_count'"), std::string::npos) << m;
 }
 
@@ -289,42 +287,47 @@ TEST(BenchmarkConfigErrors, BadValues) {
   for (std::size_t i = 0; i < std::size(cases); ++i) {
     std::string text = Config();
     text.replace(text.find(cases[i].first), cases[i].first.size(), replacement[i]);
-    const std::string m = ErrorOf([&] { Parse(text); });
+    const std::string m = ConfigErrorOf([&] { ParseBench(text); });
     EXPECT_NE(m.find(cases[i].second), std::string::npos) << m;
   }
-  EXPECT_NE(ErrorOf([] { Parse(Config("", "pliant.p = 1.5\n")); }).find("[benchmark] pliant.p = '1.5'"),
+  EXPECT_NE(ConfigErrorOf([] { ParseBench(Config("", "pliant.p = 1.5\n")); }).find("[benchmark] pliant.p = '1.5'"),
+            std::string::npos);
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config("", "pliant.objective = length\n"));
+            }).find("[benchmark] pliant.objective = 'length'"),
             std::string::npos);
   EXPECT_NE(
-      ErrorOf([] { Parse(Config("", "pliant.objective = length\n")); }).find("[benchmark] pliant.objective = 'length'"),
+      ConfigErrorOf([] { ParseBench(Config("", "save_paths = some\n")); }).find("[benchmark] save_paths = 'some'"),
       std::string::npos);
-  EXPECT_NE(ErrorOf([] { Parse(Config("", "save_paths = some\n")); }).find("[benchmark] save_paths = 'some'"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([] { Parse(Config("", "simplify = 1\n")); }).find("unmodified path"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([] { ParseBench(Config("", "simplify = 1\n")); }).find("unmodified path"), std::string::npos);
 }
 
 TEST(BenchmarkConfigErrors, UnknownPlannerNamesLineAndValue) {
-  const std::string m = ErrorOf([] { Parse(Config("fancyrrt =\n")); });
+  const std::string m = ConfigErrorOf([] { ParseBench(Config("fancyrrt =\n")); });
   EXPECT_NE(m.find("bench.cfg:30: [planner] fancyrrt = '': unknown planner 'fancyrrt' (known: bitrrt, rrtstar, trrt)"),
             std::string::npos)
       << m;
-  const std::string m2 = ErrorOf([] { Parse(Config("fancyrrt.range = 2\n")); });
+  const std::string m2 = ConfigErrorOf([] { ParseBench(Config("fancyrrt.range = 2\n")); });
   EXPECT_NE(m2.find("bench.cfg:30: [planner] fancyrrt.range = '2': unknown planner"), std::string::npos) << m2;
 }
 
 TEST(BenchmarkConfigErrors, MalformedPlannerLines) {
-  EXPECT_NE(ErrorOf([] { Parse(Config("trrt = 1\n")); }).find("bench.cfg:30: [planner] trrt = '1': a planner line"),
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config("trrt = 1\n"));
+            }).find("bench.cfg:30: [planner] trrt = '1': a planner line"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              Parse(Config("trrt.range = 1\ntrrt.range = 2\n"));
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config("trrt.range = 1\ntrrt.range = 2\n"));
             }).find("bench.cfg:31: [planner] trrt.range = '2': parameter set twice"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { Parse(Config("trrt.name = a b\n")); }).find("[planner] trrt.name = 'a b'"), std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              Parse(Config("problem.start.x = 1\n"));
+  EXPECT_NE(ConfigErrorOf([] { ParseBench(Config("trrt.name = a b\n")); }).find("[planner] trrt.name = 'a b'"),
+            std::string::npos);
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config("problem.start.x = 1\n"));
             }).find("bench.cfg:30: [planner] problem.start.x = '1': unknown per-planner problem key 'start.x'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] {
-              Parse(Config("problem.longest_valid_segment_fraction = 2\n"));
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config("problem.longest_valid_segment_fraction = 2\n"));
             }).find("[planner] problem.longest_valid_segment_fraction = '2': must be in (0, 1]"),
             std::string::npos);
 }
@@ -346,7 +349,7 @@ TEST(BenchmarkConfigErrors, BadPerPlannerParetoWeight) {
   };
   for (const auto& c : cases) {  // not a structured binding: C++17 lambdas cannot capture those
     const std::string& lines = c.first;
-    const std::string m = ErrorOf([&] { Parse(Config(lines)); });
+    const std::string m = ConfigErrorOf([&] { ParseBench(Config(lines)); });
     EXPECT_NE(m.find(c.second), std::string::npos) << lines << " -> " << m;
   }
 }
@@ -356,31 +359,34 @@ TEST(BenchmarkConfigErrors, TooManyPlannerConfigs) {
   for (int k = 0; k <= kMaxPlannerConfigs; ++k) planners += "trrt =\n";
   std::string text = Config();
   text += planners;
-  const std::string m = ErrorOf([&] { Parse(text); });
+  const std::string m = ConfigErrorOf([&] { ParseBench(text); });
   EXPECT_NE(m.find("more than 1000 planner configs"), std::string::npos) << m;
 }
 
 TEST(BenchmarkConfigErrors, MissingOrEmptyPlannerSection) {
   std::string text = Config();
   text.erase(text.find("[planner]"));
-  EXPECT_NE(ErrorOf([&] { Parse(text); }).find("bench.cfg: missing section [planner]"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([&] { ParseBench(text); }).find("bench.cfg: missing section [planner]"), std::string::npos);
   std::string empty = Config();
   empty.erase(empty.find("trrt =\n"));
-  EXPECT_NE(ErrorOf([&] { Parse(empty); }).find("bench.cfg:28: [planner] lists no planners"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([&] { ParseBench(empty); }).find("bench.cfg:28: [planner] lists no planners"),
+            std::string::npos);
   std::string dangling = Config();
   dangling.replace(dangling.find("trrt =\n"), 7, "problem.sampler = gaussian\n");
-  EXPECT_NE(ErrorOf([&] {
-              Parse(dangling);
+  EXPECT_NE(ConfigErrorOf([&] {
+              ParseBench(dangling);
             }).find("bench.cfg:29: [planner] problem.sampler = 'gaussian': no planner follows it"),
             std::string::npos);
 }
 
 TEST(BenchmarkConfigErrors, UnknownSectionOrScenarioKey) {
-  EXPECT_NE(ErrorOf([] { Parse(Config() + "[results]\nx = 1\n"); }).find("bench.cfg:30: unknown section [results]"),
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config() + "[results]\nx = 1\n");
+            }).find("bench.cfg:30: unknown section [results]"),
             std::string::npos);
   std::string text = Config();
   text.insert(text.find("[pliant.grid]"), "speed = 3\n");
-  EXPECT_NE(ErrorOf([&] { Parse(text); }).find("unknown key 'speed' in [problem]"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([&] { ParseBench(text); }).find("unknown key 'speed' in [problem]"), std::string::npos);
 }
 
 TEST(BenchmarkConfigErrors, MissingConfigFileIsAFileError) {
@@ -389,7 +395,7 @@ TEST(BenchmarkConfigErrors, MissingConfigFileIsAFileError) {
 }
 
 TEST(BenchmarkConfigErrors, InlineScenarioAndReferenceTogether) {
-  const std::string m = ErrorOf([] { Parse(Config("", "pliant.scenario = other.cfg\n")); });
+  const std::string m = ConfigErrorOf([] { ParseBench(Config("", "pliant.scenario = other.cfg\n")); });
   EXPECT_NE(m.find("bench.cfg:28: [benchmark] pliant.scenario = 'other.cfg': the config has its own [problem]"),
             std::string::npos)
       << m;
@@ -410,20 +416,20 @@ TEST(BenchmarkConfigErrors, ProblemObjectiveIsOursOrOmplApps) {
   for (const char* name : {"length", "max min clearance", "mechanical_work"}) {
     std::string text = Config();
     text.insert(text.find("[pliant.grid]"), std::string("objective = ") + name + "\n");
-    EXPECT_EQ(Parse(text).benchmark.objective, name);
+    EXPECT_EQ(ParseBench(text).benchmark.objective, name);
   }
   std::string text = Config();
   text.insert(text.find("[pliant.grid]"), "objective = smoothness\n");
-  EXPECT_NE(ErrorOf([&] { Parse(text); }).find("[problem] objective = 'smoothness': pliant bench supports"),
+  EXPECT_NE(ConfigErrorOf([&] { ParseBench(text); }).find("[problem] objective = 'smoothness': pliant bench supports"),
             std::string::npos);
   std::string work = Config("", "pliant.objective = integral\n");
   work.insert(work.find("[pliant.grid]"), "objective = work\n");
-  EXPECT_NE(ErrorOf([&] { Parse(work); }).find("contradicts [problem] objective = work"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([&] { ParseBench(work); }).find("contradicts [problem] objective = work"), std::string::npos);
 }
 
 TEST(BenchmarkConfigErrors, BadOverride) {
-  EXPECT_NE(ErrorOf([] {
-              Parse(Config(), {"benchmark:speed=3"});
+  EXPECT_NE(ConfigErrorOf([] {
+              ParseBench(Config(), {"benchmark:speed=3"});
             }).find("bench.cfg: override 'benchmark:speed=3': [benchmark] speed = '3': unknown key"),
             std::string::npos);
 }

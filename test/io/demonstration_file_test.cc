@@ -25,7 +25,7 @@ class DemonstrationFileTest : public test::ScratchDirTest {
   DemonstrationFileTest() : ScratchDirTest("pliant_demo_test") {}
 };
 
-learning::Demonstration Example() {
+learning::Demonstration ExampleDemonstration() {
   learning::Demonstration d;
   d.task_id = "target-03";
   d.task_name = "probe to the M1/H2 gap";
@@ -45,7 +45,7 @@ learning::Demonstration Example() {
 }
 
 TEST_F(DemonstrationFileTest, RoundTripKeepsEveryValue) {
-  const learning::Demonstration d = Example();
+  const learning::Demonstration d = ExampleDemonstration();
   WriteDemonstration(Path("a.demo"), d);
   const learning::Demonstration r = ReadDemonstration(Path("a.demo"));
   EXPECT_EQ(r.task_id, d.task_id);
@@ -62,7 +62,7 @@ TEST_F(DemonstrationFileTest, RoundTripKeepsEveryValue) {
     EXPECT_LT((r.poses[i].linear() - d.poses[i].linear()).cwiseAbs().maxCoeff(), 1e-14);  // via a quaternion
   }
   // A person's demonstration has no planner.
-  learning::Demonstration p = Example();
+  learning::Demonstration p = ExampleDemonstration();
   p.source = learning::DemonstrationSource::kPerson;
   p.planner.clear();
   p.true_sensitivities.clear();
@@ -87,7 +87,7 @@ TEST_F(DemonstrationFileTest, ReadsAHandWrittenFileAndNormalisesQuaternions) {
 }
 
 TEST_F(DemonstrationFileTest, ReadsAFolderInNameOrder) {
-  learning::Demonstration d = Example();
+  learning::Demonstration d = ExampleDemonstration();
   for (const char* id : {"c", "a", "b"}) {
     d.task_id = id;
     WriteDemonstration(Path(std::string(id) + ".demo"), d);
@@ -181,19 +181,19 @@ TEST_F(DemonstrationFileTest, BadFilesNameFileLineAndProblem) {
 }
 
 TEST_F(DemonstrationFileTest, InvalidDemonstrationsAreNotWritten) {
-  learning::Demonstration d = Example();
+  learning::Demonstration d = ExampleDemonstration();
   d.poses.resize(1);
   PLIANT_EXPECT_INVALID_ARGUMENT(WriteDemonstration(Path("x.demo"), d), "at least 2 poses");
-  d = Example();
+  d = ExampleDemonstration();
   d.notes = "two\nlines";
   PLIANT_EXPECT_INVALID_ARGUMENT(WriteDemonstration(Path("x.demo"), d), "notes must be one line");
-  d = Example();
+  d = ExampleDemonstration();
   d.poses[1].linear() *= 2.0;
   PLIANT_EXPECT_INVALID_ARGUMENT(WriteDemonstration(Path("x.demo"), d), "pose 1 has a rotation");
-  d = Example();
+  d = ExampleDemonstration();
   d.notes = " padded";
   PLIANT_EXPECT_INVALID_ARGUMENT(WriteDemonstration(Path("x.demo"), d), "leading or trailing blanks");
-  d = Example();
+  d = ExampleDemonstration();
   d.source = learning::DemonstrationSource::kPerson;
   PLIANT_EXPECT_INVALID_ARGUMENT(WriteDemonstration(Path("x.demo"), d), "has no planner");
   EXPECT_FALSE(fs::exists(Path("x.demo")));

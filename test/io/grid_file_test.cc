@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "pliant_test/test_data.h"
+#include "support/data_files.h"
 #include "support/expect_throws_message.h"
 
 namespace pliant::io {
@@ -17,7 +18,7 @@ namespace {
 
 using deform::DeformationVoxel;
 
-std::string Broken(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/broken/" + name; }
+using test::BrokenFixture;
 
 class GridFileTest : public ::testing::Test {
  protected:
@@ -124,7 +125,7 @@ TEST(GridFileFixtures, BrokenFilesGiveClearErrors) {
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
-    PLIANT_EXPECT_THROWS_MESSAGE(ReadGridFile(Broken(c.file)), FileError, c.message);
+    PLIANT_EXPECT_THROWS_MESSAGE(ReadGridFile(BrokenFixture(c.file)), FileError, c.message);
   }
 }
 

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "support/config_error_message.h"
+#include "support/data_files.h"
 
 #include <pliant_test/test_data.h>
 
@@ -19,12 +20,9 @@ namespace pliant::io {
 namespace {
 
 // The message of the ConfigError thrown by f (fails the test if none is thrown).
-template <typename F>
-std::string ErrorOf(F&& f) {
-  return test::ConfigErrorOf(std::forward<F>(f));
-}
+using test::ConfigErrorOf;
 
-std::string Fixture(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/" + name; }
+using test::FixtureScenario;
 
 TEST(IniFile, ParsesSectionsKeysValuesAndLines) {
   const IniFile ini = IniFile::Parse(
@@ -83,28 +81,32 @@ TEST(IniFile, AcceptsCrlfAndByteOrderMark) {
 }
 
 TEST(IniFile, KeyBeforeAnySectionIsAnError) {
-  EXPECT_EQ(ErrorOf([] { IniFile::Parse("\nx = 1\n[a]\n", "k.cfg"); }),
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Parse("\nx = 1\n[a]\n", "k.cfg"); }),
             "k.cfg:2: key 'x' appears before any [section]");
-  EXPECT_NE(ErrorOf([] { IniFile::Load(Fixture("key_before_section.cfg")); }).find("key_before_section.cfg:2: key 'name'"),
+  EXPECT_NE(ConfigErrorOf([] {
+              IniFile::Load(FixtureScenario("key_before_section.cfg"));
+            }).find("key_before_section.cfg:2: key 'name'"),
             std::string::npos);
 }
 
 TEST(IniFile, MalformedLinesNameFileAndLine) {
-  EXPECT_EQ(ErrorOf([] { IniFile::Parse("[a]\nx = 1\njust words\n", "m.cfg"); }),
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Parse("[a]\nx = 1\njust words\n", "m.cfg"); }),
             "m.cfg:3: malformed line 'just words' (expected 'key = value' or '[section]')");
-  EXPECT_EQ(ErrorOf([] { IniFile::Parse("[a\n", "m.cfg"); }), "m.cfg:1: malformed section header '[a' (missing ']')");
-  EXPECT_NE(ErrorOf([] { IniFile::Parse("[]\n", "m.cfg"); }).find("m.cfg:1: malformed section name"),
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Parse("[a\n", "m.cfg"); }),
+            "m.cfg:1: malformed section header '[a' (missing ']')");
+  EXPECT_NE(ConfigErrorOf([] { IniFile::Parse("[]\n", "m.cfg"); }).find("m.cfg:1: malformed section name"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { IniFile::Parse("[a]\nbad key = 1\n", "m.cfg"); }).find("m.cfg:2: malformed key 'bad key'"),
-            std::string::npos);
-  EXPECT_NE(ErrorOf([] { IniFile::Parse("[a]\n= 1\n", "m.cfg"); }).find("m.cfg:2: malformed key ''"),
+  EXPECT_NE(
+      ConfigErrorOf([] { IniFile::Parse("[a]\nbad key = 1\n", "m.cfg"); }).find("m.cfg:2: malformed key 'bad key'"),
+      std::string::npos);
+  EXPECT_NE(ConfigErrorOf([] { IniFile::Parse("[a]\n= 1\n", "m.cfg"); }).find("m.cfg:2: malformed key ''"),
             std::string::npos);
 }
 
 TEST(IniFile, DuplicateKeysAndSectionsAreErrors) {
-  EXPECT_EQ(ErrorOf([] { IniFile::Parse("[a]\nx = 1\n\nx = 2\n", "d.cfg"); }),
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Parse("[a]\nx = 1\n\nx = 2\n", "d.cfg"); }),
             "d.cfg:4: duplicate key 'x' in [a] (first at line 2)");
-  EXPECT_EQ(ErrorOf([] { IniFile::Parse("[a]\n[b]\n[a]\n", "d.cfg"); }),
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Parse("[a]\n[b]\n[a]\n", "d.cfg"); }),
             "d.cfg:3: duplicate section [a] (first at line 1)");
 }
 
@@ -131,7 +133,7 @@ TEST(IniFile, RepeatedKeysKeptInFileOrderWhenAsked) {
   EXPECT_EQ(planner.entries()[4].line, 8);
   EXPECT_EQ(planner.Get("rrtstar.name").value, "RRT*");  // Find/Get return the first
   // Other sections still reject repeats.
-  EXPECT_NE(ErrorOf([&] { IniFile::Parse("[problem]\nx=1\nx=2\n", "p.cfg", options); }).find("duplicate key"),
+  EXPECT_NE(ConfigErrorOf([&] { IniFile::Parse("[problem]\nx=1\nx=2\n", "p.cfg", options); }).find("duplicate key"),
             std::string::npos);
 }
 
@@ -176,27 +178,31 @@ TEST(IniFile, TypedGettersNameFileLineKeyAndValue) {
       "s =\n",
       "g.cfg");
   const IniSection& s = ini.GetSection("sec");
-  EXPECT_EQ(ErrorOf([&] { s.Get("d").AsDouble(); }), "g.cfg:2: [sec] d = '1.0abc': expected a number");
-  EXPECT_EQ(ErrorOf([&] { s.Get("nan").AsDouble(InfPolicy::kAllow); }), "g.cfg:3: [sec] nan = 'nan': NaN is not allowed");
-  EXPECT_EQ(ErrorOf([&] { s.Get("inf").AsDouble(); }), "g.cfg:4: [sec] inf = 'inf': must be finite");
-  EXPECT_EQ(ErrorOf([&] { s.Get("big").AsDouble(); }), "g.cfg:5: [sec] big = '1e999': number out of range");
-  EXPECT_EQ(ErrorOf([&] { s.Get("i").AsInt(); }), "g.cfg:6: [sec] i = '3.5': expected an integer");
-  EXPECT_EQ(ErrorOf([&] { s.Get("huge").AsInt(); }), "g.cfg:7: [sec] huge = '99999999999': integer out of range");
-  EXPECT_EQ(ErrorOf([&] { s.Get("v").AsDoubles(3); }), "g.cfg:8: [sec] v = '1 2': expected 3 numbers, got 2");
-  EXPECT_EQ(ErrorOf([&] { s.Get("w").AsDoubles(3); }), "g.cfg:9: [sec] w = '1 x 3': item 2 'x': expected a number");
-  EXPECT_EQ(ErrorOf([&] { s.Get("b").AsBool(); }),
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("d").AsDouble(); }), "g.cfg:2: [sec] d = '1.0abc': expected a number");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("nan").AsDouble(InfPolicy::kAllow); }),
+            "g.cfg:3: [sec] nan = 'nan': NaN is not allowed");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("inf").AsDouble(); }), "g.cfg:4: [sec] inf = 'inf': must be finite");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("big").AsDouble(); }), "g.cfg:5: [sec] big = '1e999': number out of range");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("i").AsInt(); }), "g.cfg:6: [sec] i = '3.5': expected an integer");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("huge").AsInt(); }), "g.cfg:7: [sec] huge = '99999999999': integer out of range");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("v").AsDoubles(3); }), "g.cfg:8: [sec] v = '1 2': expected 3 numbers, got 2");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("w").AsDoubles(3); }),
+            "g.cfg:9: [sec] w = '1 x 3': item 2 'x': expected a number");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("b").AsBool(); }),
             "g.cfg:10: [sec] b = 'maybe': expected true/false, 1/0, yes/no or on/off");
-  EXPECT_EQ(ErrorOf([&] { s.Get("e").AsChoice({"free", "rigid"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] {
+              s.Get("e").AsChoice({"free", "rigid"});
+            }),
             "g.cfg:11: [sec] e = 'soft': expected one of: free, rigid");
-  EXPECT_EQ(ErrorOf([&] { s.Get("s").AsString(); }), "g.cfg:12: [sec] s = '': expected a non-empty value");
-  EXPECT_EQ(ErrorOf([&] { s.Get("s").AsDouble(); }), "g.cfg:12: [sec] s = '': expected a number");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("s").AsString(); }), "g.cfg:12: [sec] s = '': expected a non-empty value");
+  EXPECT_EQ(ConfigErrorOf([&] { s.Get("s").AsDouble(); }), "g.cfg:12: [sec] s = '': expected a number");
 }
 
 TEST(IniFile, MissingKeyAndSectionNameTheSectionAndKey) {
   const IniFile ini = IniFile::Parse("# c\n[pliant.grid]\nx = 1\n", "m.cfg");
-  EXPECT_EQ(ErrorOf([&] { ini.GetSection("pliant.grid").Get("resolution"); }),
+  EXPECT_EQ(ConfigErrorOf([&] { ini.GetSection("pliant.grid").Get("resolution"); }),
             "m.cfg:2: [pliant.grid] is missing required key 'resolution'");
-  EXPECT_EQ(ErrorOf([&] { ini.GetSection("problem"); }), "m.cfg: missing required section [problem]");
+  EXPECT_EQ(ConfigErrorOf([&] { ini.GetSection("problem"); }), "m.cfg: missing required section [problem]");
 }
 
 TEST(IniFile, CheckAllConsumedReportsUnknownKeysAndSections) {
@@ -204,10 +210,10 @@ TEST(IniFile, CheckAllConsumedReportsUnknownKeysAndSections) {
   const IniSection& a = ini.GetSection("a");
   EXPECT_TRUE(a.Has("bogus"));  // Has does not consume
   (void)a.Get("known");
-  EXPECT_EQ(ErrorOf([&] { a.CheckAllConsumed(); }), "u.cfg:3: unknown key 'bogus' in [a]");
-  EXPECT_EQ(ErrorOf([&] { ini.CheckAllConsumed(); }), "u.cfg:3: unknown key 'bogus' in [a]");
+  EXPECT_EQ(ConfigErrorOf([&] { a.CheckAllConsumed(); }), "u.cfg:3: unknown key 'bogus' in [a]");
+  EXPECT_EQ(ConfigErrorOf([&] { ini.CheckAllConsumed(); }), "u.cfg:3: unknown key 'bogus' in [a]");
   (void)a.Get("bogus");
-  EXPECT_EQ(ErrorOf([&] { ini.CheckAllConsumed(); }), "u.cfg:4: unknown section [b]");
+  EXPECT_EQ(ConfigErrorOf([&] { ini.CheckAllConsumed(); }), "u.cfg:4: unknown section [b]");
   ini.GetSection("b").entries()[0].MarkConsumed();
   EXPECT_NO_THROW(ini.CheckAllConsumed());
 }
@@ -222,30 +228,30 @@ TEST(IniFile, OverridesReplaceOrAddAndSplitAtFirstColonAndEquals) {
   EXPECT_EQ(ini.GetSection("pliant.material.wall").Get("deformability").value, "0");
   // Errors in overridden values name the override instead of a line.
   ini.ApplyOverrides({"problem:start.x=abc"});
-  EXPECT_EQ(ErrorOf([&] { problem.Get("start.x").AsDouble(); }),
+  EXPECT_EQ(ConfigErrorOf([&] { problem.Get("start.x").AsDouble(); }),
             "o.cfg: override 'problem:start.x=abc': [problem] start.x = 'abc': expected a number");
   // A key nobody reads fails the consumption check, naming the override.
   ini.ApplyOverrides({"problem:strat.x=1"});
   (void)problem.Get("robot");
-  EXPECT_EQ(ErrorOf([&] { problem.CheckAllConsumed(); }),
+  EXPECT_EQ(ConfigErrorOf([&] { problem.CheckAllConsumed(); }),
             "o.cfg: override 'problem:strat.x=1': unknown key 'strat.x' in [problem]");
 }
 
 TEST(IniFile, BadOverridesAreErrors) {
   IniFile ini = IniFile::Parse("[problem]\nx = 1\n", "o.cfg");
-  EXPECT_EQ(ErrorOf([&] { ini.ApplyOverrides({"problem.x=1"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] { ini.ApplyOverrides({"problem.x=1"}); }),
             "o.cfg: override 'problem.x=1': expected SECTION:KEY=VALUE, e.g. problem:start.x=0.1");
-  EXPECT_EQ(ErrorOf([&] { ini.ApplyOverrides({"problem:x"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] { ini.ApplyOverrides({"problem:x"}); }),
             "o.cfg: override 'problem:x': expected SECTION:KEY=VALUE, e.g. problem:start.x=0.1");
-  EXPECT_EQ(ErrorOf([&] { ini.ApplyOverrides({"pliant.material.wall:deformability=0"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] { ini.ApplyOverrides({"pliant.material.wall:deformability=0"}); }),
             "o.cfg: override 'pliant.material.wall:deformability=0': unknown section [pliant.material.wall] "
             "(not in the file)");
-  EXPECT_EQ(ErrorOf([&] { ini.ApplyOverrides({"problem:bad key=1"}); }),
+  EXPECT_EQ(ConfigErrorOf([&] { ini.ApplyOverrides({"problem:bad key=1"}); }),
             "o.cfg: override 'problem:bad key=1': malformed key 'bad key'");
   IniParseOptions options;
   options.repeated_key_sections = {"planner"};
   IniFile p = IniFile::Parse("[planner]\nrrt=\nrrt=\n", "p.cfg", options);
-  EXPECT_NE(ErrorOf([&] { p.ApplyOverrides({"planner:rrt=1"}); }).find("ambiguous"), std::string::npos);
+  EXPECT_NE(ConfigErrorOf([&] { p.ApplyOverrides({"planner:rrt=1"}); }).find("ambiguous"), std::string::npos);
 }
 
 TEST(IniFile, LoadRejectsMissingUnreadableEmptyAndBinaryFiles) {
@@ -254,15 +260,16 @@ TEST(IniFile, LoadRejectsMissingUnreadableEmptyAndBinaryFiles) {
             "/nonexistent/x.cfg: cannot open file: no such file");
   const std::string dir = std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios";
   EXPECT_EQ(test::FileErrorOf([&] { IniFile::Load(dir); }), dir + ": cannot read file: it is a directory");
-  EXPECT_EQ(ErrorOf([] { IniFile::Load(Fixture("empty.cfg")); }), Fixture("empty.cfg") + ": file is empty");
-  EXPECT_EQ(ErrorOf([] { IniFile::Load(Fixture("comments_only.cfg")); }),
-            Fixture("comments_only.cfg") + ": no [section] in file");
-  EXPECT_EQ(ErrorOf([] { IniFile::Load(Fixture("binary_nul.cfg")); }),
-            Fixture("binary_nul.cfg") + ":2: NUL byte in line (binary file?)");
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Load(FixtureScenario("empty.cfg")); }),
+            FixtureScenario("empty.cfg") + ": file is empty");
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Load(FixtureScenario("comments_only.cfg")); }),
+            FixtureScenario("comments_only.cfg") + ": no [section] in file");
+  EXPECT_EQ(ConfigErrorOf([] { IniFile::Load(FixtureScenario("binary_nul.cfg")); }),
+            FixtureScenario("binary_nul.cfg") + ":2: NUL byte in line (binary file?)");
   try {
-    IniFile::Load(Fixture("binary_nul.cfg"));
+    IniFile::Load(FixtureScenario("binary_nul.cfg"));
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.file(), Fixture("binary_nul.cfg"));
+    EXPECT_EQ(e.file(), FixtureScenario("binary_nul.cfg"));
     EXPECT_EQ(e.line(), 2);
   }
 }

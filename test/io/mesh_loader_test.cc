@@ -9,13 +9,14 @@
 #include <gtest/gtest.h>
 
 #include "pliant_test/test_data.h"
+#include "support/data_files.h"
 #include "support/expect_throws_message.h"
 
 namespace pliant::io {
 namespace {
 
 std::string Mesh(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/meshes/" + name; }
-std::string Broken(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/broken/" + name; }
+using test::BrokenFixture;
 
 void ExpectBounds(const model::TriangleMesh& mesh, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                   double tol = 1e-6) {
@@ -146,30 +147,30 @@ TEST(LoadTriangleMesh, BadFilesGiveClearErrors) {
       {Mesh("missing.stl"), "missing.stl: cannot open mesh file (no such file)"},
       {std::string(PLIANT_TEST_FIXTURE_DIR) + "/meshes", "unsupported mesh format ''"},
       {Mesh("box.fbx"), "unsupported mesh format '.fbx' (supported: .dae, .stl, .obj, .ply, .off)"},
-      {Broken("empty.stl"), "empty.stl: the mesh file is empty"},
-      {Broken("truncated_ascii.stl"), "truncated ASCII STL"},
-      {Broken("truncated_binary.stl"), "truncated_binary.stl: cannot import the mesh"},
-      {Broken("header_only.stl"), "truncated ASCII STL"},
-      {Broken("corrupt.dae"), "corrupt.dae: cannot import the mesh"},
-      {Broken("no_triangles.obj"), "no_triangles.obj: the mesh file contains no triangles"},
-      {Broken("bad_index.obj"), "bad_index.obj: cannot import the mesh: OBJ: vertex index out of range"},
-      {Broken("truncated_ascii.ply"),
+      {BrokenFixture("empty.stl"), "empty.stl: the mesh file is empty"},
+      {BrokenFixture("truncated_ascii.stl"), "truncated ASCII STL"},
+      {BrokenFixture("truncated_binary.stl"), "truncated_binary.stl: cannot import the mesh"},
+      {BrokenFixture("header_only.stl"), "truncated ASCII STL"},
+      {BrokenFixture("corrupt.dae"), "corrupt.dae: cannot import the mesh"},
+      {BrokenFixture("no_triangles.obj"), "no_triangles.obj: the mesh file contains no triangles"},
+      {BrokenFixture("bad_index.obj"), "bad_index.obj: cannot import the mesh: OBJ: vertex index out of range"},
+      {BrokenFixture("truncated_ascii.ply"),
        "truncated_ascii.ply: truncated PLY: the PLY header declares 8 vertices and 12 faces (20 elements in all), "
        "but the file has only 15 data lines"},
-      {Broken("truncated_binary.ply"),
+      {BrokenFixture("truncated_binary.ply"),
        "truncated_binary.ply: truncated PLY: the PLY header declares 8 vertices and 12 faces, which take at least 252 "
        "bytes of data; the file has 187"},
-      {Broken("huge_vertex_count.ply"),
+      {BrokenFixture("huge_vertex_count.ply"),
        "huge_vertex_count.ply: the PLY header declares 2000000000 vertices and 1 faces, more vertices than the limit "
        "of 60000000 (MeshLoadOptions::max_vertices)"},
-      {Broken("zero_area.stl"), "zero_area.stl: every triangle of the mesh has zero area"},
+      {BrokenFixture("zero_area.stl"), "zero_area.stl: every triangle of the mesh has zero area"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
     PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(c.file), FileError, c.message);
   }
   // A NaN coordinate never reaches the caller: assimp drops the vertex or the loader refuses it.
-  PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(Broken("nan_vertex.obj")), FileError, "nan_vertex.obj: ");
+  PLIANT_EXPECT_THROWS_MESSAGE(LoadTriangleMesh(BrokenFixture("nan_vertex.obj")), FileError, "nan_vertex.obj: ");
 }
 
 TEST(LoadTriangleMesh, FileOfAnotherFormatIsRefused) {

@@ -23,7 +23,7 @@ const std::filesystem::path kOmplApp = std::filesystem::path(PLIANT_SHARED_DATA_
 
 // The message of whatever error f throws (fails the test if none is thrown).
 template <typename F>
-std::string ErrorOf(F&& f) {
+std::string ExceptionMessageOf(F&& f) {
   return test::ErrorOf<std::exception>(std::forward<F>(f));
 }
 
@@ -69,8 +69,9 @@ TEST_F(OmplAppScenarioTest, UnmodifiedProblemsLoadAllRigid) {
     EXPECT_GT(BuildBody(s)->size(), 0);
   }
   // Strict loading still rejects OMPL.app's [benchmark] section.
-  EXPECT_NE(ErrorOf([] { LoadScenario((kOmplApp / "3D/Easy.cfg").string()); }).find("unknown section [benchmark]"),
-            std::string::npos);
+  EXPECT_NE(
+      ExceptionMessageOf([] { LoadScenario((kOmplApp / "3D/Easy.cfg").string()); }).find("unknown section [benchmark]"),
+      std::string::npos);
 }
 
 TEST_F(OmplAppScenarioTest, DefaultResolutionAndGridFromWorldAndVolume) {
@@ -115,23 +116,24 @@ TEST_F(OmplAppScenarioTest, BadInputs) {
   EXPECT_NE(e1.find("no_such_env.dae"), std::string::npos) << e1;
   // Unknown node name: the message lists the nodes.
   const Scenario unknown = ParseScenario(EasyText(dir_, "[pliant.mesh.wall]\nmaterial = rigid\n"), "easy.cfg");
-  const std::string e2 = ErrorOf([&] { LoadScenarioMeshes(unknown); });
+  const std::string e2 = ExceptionMessageOf([&] { LoadScenarioMeshes(unknown); });
   EXPECT_NE(e2.find("has no node named 'wall'"), std::string::npos) << e2;
   EXPECT_NE(e2.find("ID2"), std::string::npos) << e2;
   // Unknown material, bad resolution, unknown key, [pliant.mesh] without meshes.
-  EXPECT_NE(ErrorOf([&] {
+  EXPECT_NE(ExceptionMessageOf([&] {
               ParseScenario(EasyText(dir_, "[pliant.mesh.ID2]\nmaterial = jelly\n"), "easy.cfg");
             }).find("unknown material"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([&] { ParseScenario(EasyText(dir_, "", "Easy_env.dae\n[pliant.mesh.ID2]\n"), "easy.cfg"); }),
-            "(no error)");
-  EXPECT_NE(ErrorOf([&] { ParseScenario(EasyText(dir_, "colour = red\n"), "easy.cfg"); }).find("colour"),
+  EXPECT_NE(
+      ExceptionMessageOf([&] { ParseScenario(EasyText(dir_, "", "Easy_env.dae\n[pliant.mesh.ID2]\n"), "easy.cfg"); }),
+      "(no error)");
+  EXPECT_NE(ExceptionMessageOf([&] { ParseScenario(EasyText(dir_, "colour = red\n"), "easy.cfg"); }).find("colour"),
             std::string::npos);
   const std::string no_meshes =
       "[problem]\nstart.x = 0\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 0\ngoal.theta = 0\n"
       "[pliant.grid]\nresolution = 1\ndims = 2 2 2\n[pliant.body]\nresolution = 1\n[pliant.body.box.b]\n"
       "size = 1 1 1\nmaterial = empty\n[pliant.mesh]\nresolution = 1\n";
-  EXPECT_NE(ErrorOf([&] { ParseScenario(no_meshes, "s.cfg"); }).find("needs a mesh 'robot' or 'world'"),
+  EXPECT_NE(ExceptionMessageOf([&] { ParseScenario(no_meshes, "s.cfg"); }).find("needs a mesh 'robot' or 'world'"),
             std::string::npos);
 }
 

@@ -24,12 +24,14 @@
 #include <pliant_test/test_data.h>
 #include <support/test_scenes.h>
 
+#include "support/data_files.h"
+
 namespace pliant::io {
 namespace {
 
 using deform::DeformationVoxel;
 
-std::string ScenarioFile(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using test::DataScenario;
 
 // Environment grids equal in geometry and in every cell; bodies equal point for point.
 void ExpectSameScene(const Scenario& scenario, const test::TestScene& expected) {
@@ -71,7 +73,7 @@ std::vector<std::string> TripleWallOverrides(int option) {
 TEST(ScenarioFiles, TripleWallMatchesTheSceneInCodeForAllFourOptions) {
   for (int option = 0; option < 4; ++option) {
     SCOPED_TRACE("option " + std::to_string(option));
-    const Scenario scenario = LoadScenario(ScenarioFile("triple_wall.cfg"), TripleWallOverrides(option));
+    const Scenario scenario = LoadScenario(DataScenario("triple_wall.cfg"), TripleWallOverrides(option));
     EXPECT_EQ(scenario.problem.state_space, RigidBodySpace::kTranslation3);
     EXPECT_EQ(scenario.grid->out_of_bounds, deform::OutOfBoundsPolicy::kInfeasible);
     ExpectSameScene(scenario, test::TripleWall(option));
@@ -79,7 +81,7 @@ TEST(ScenarioFiles, TripleWallMatchesTheSceneInCodeForAllFourOptions) {
 }
 
 TEST(ScenarioFiles, TripleWallDefaultIsOptionOne) {
-  const Scenario scenario = LoadScenario(ScenarioFile("triple_wall.cfg"));
+  const Scenario scenario = LoadScenario(DataScenario("triple_wall.cfg"));
   const auto environment = BuildEnvironment(scenario);
   // A wall cell of wall 2 (y 32, z 10, x 5) is soft; the puck's centre point is rigid.
   EXPECT_EQ(environment->at({5, 32, 10}), (DeformationVoxel{0.5f, 0.5f, 1}));
@@ -92,7 +94,7 @@ TEST(ScenarioFiles, TripleWallDefaultIsOptionOne) {
 
 TEST(ScenarioFiles, ComparisonSeesTheOptions) {
   // Option 1 (the file) and option 0 differ exactly in the wall cells' material.
-  const auto file = BuildEnvironment(LoadScenario(ScenarioFile("triple_wall.cfg")));
+  const auto file = BuildEnvironment(LoadScenario(DataScenario("triple_wall.cfg")));
   const auto option0 = test::TripleWall(0).environment;
   int differing = 0, wall = 0;
   for (std::int64_t i = 0; i < file->num_cells(); ++i) {
@@ -104,18 +106,18 @@ TEST(ScenarioFiles, ComparisonSeesTheOptions) {
 }
 
 TEST(ScenarioFiles, CubeWallMatchesTheSceneInCode) {
-  const Scenario scenario = LoadScenario(ScenarioFile("cube_wall.cfg"));
+  const Scenario scenario = LoadScenario(DataScenario("cube_wall.cfg"));
   EXPECT_EQ(scenario.problem.state_space, RigidBodySpace::kSE3);
   EXPECT_TRUE(scenario.problem.start.ToIsometry().linear().isIdentity(0.0));
   ExpectSameScene(scenario, test::CubeWall(false));
   // The overrides documented in the file give the rigid cube.
-  ExpectSameScene(LoadScenario(ScenarioFile("cube_wall.cfg"),
+  ExpectSameScene(LoadScenario(DataScenario("cube_wall.cfg"),
                                {"pliant.material.cube:deformability=0", "pliant.material.core:sensitivity=1"}),
                   test::CubeWall(true));
 }
 
 TEST(ScenarioFiles, CubeWallHoleWidthsInCells) {
-  const auto environment = BuildEnvironment(LoadScenario(ScenarioFile("cube_wall.cfg")));
+  const auto environment = BuildEnvironment(LoadScenario(DataScenario("cube_wall.cfg")));
   const auto open_cells_along_x = [&](int x0, int x1) {
     int open = 0;
     for (int i = x0; i < x1; ++i) open += environment->at({i, 24, 23}) == DeformationVoxel::Empty() ? 1 : 0;
@@ -141,7 +143,7 @@ TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
     }
     return worst;
   };
-  const Scenario padded = LoadScenario(ScenarioFile("cube_wall_thesis.cfg"));
+  const Scenario padded = LoadScenario(DataScenario("cube_wall_thesis.cfg"));
   ASSERT_TRUE(padded.grid.has_value());
   EXPECT_EQ(padded.grid->padding, 0.01);
   EXPECT_EQ(BuildBody(padded)->size(), 125);
@@ -149,7 +151,7 @@ TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
   EXPECT_EQ(max_cost_along_line(padded, 0.165, 0.245), std::optional<double>(72.0));
   EXPECT_EQ(max_cost_along_line(padded, 0.325, 0.245), std::optional<double>(48.0));
   EXPECT_EQ(max_cost_along_line(padded, 0.245, 0.245), std::nullopt);
-  const Scenario unpadded = LoadScenario(ScenarioFile("cube_wall_thesis.cfg"), {"pliant.grid:padding=0"});
+  const Scenario unpadded = LoadScenario(DataScenario("cube_wall_thesis.cfg"), {"pliant.grid:padding=0"});
   EXPECT_EQ(max_cost_along_line(unpadded, 0.165, 0.245), std::optional<double>(32.0));
   EXPECT_EQ(max_cost_along_line(unpadded, 0.325, 0.245), std::optional<double>(32.0));
 }
@@ -158,7 +160,7 @@ TEST(ScenarioFiles, CubeWallThesisHolesCostAsDocumented) {
 // original builder's predicate on a cell centre (free regions are half-open intervals (a, b]).
 void ExpectCells(const std::string& file, const Eigen::Vector3i& dims,
                  const std::function<bool(const Eigen::Vector3d&)>& filled) {
-  const Scenario scenario = LoadScenario(ScenarioFile(file));
+  const Scenario scenario = LoadScenario(DataScenario(file));
   const auto environment = BuildEnvironment(scenario);
   const grid::GridGeometry& g = environment->geometry();
   ASSERT_EQ(g.dims(), dims) << file;
@@ -202,8 +204,8 @@ TEST(ScenarioFiles, SimulatorScenesAreTheOriginalBuildersCellForCell) {
   });
   // The robots: the maze's L (2 arms of 4 x 14 points, 8 layers, sharing a 4 x 4 corner) and the
   // peg (4 x 4 x 8), both rigid; at the goals the peg's footprint is the hole's 4 x 4 cells.
-  EXPECT_EQ(BuildBody(LoadScenario(ScenarioFile("se2_maze.cfg")))->size(), (2 * 4 * 14 - 16) * 8);
-  const Scenario peg = LoadScenario(ScenarioFile("peg_in_hole.cfg"));
+  EXPECT_EQ(BuildBody(LoadScenario(DataScenario("se2_maze.cfg")))->size(), (2 * 4 * 14 - 16) * 8);
+  const Scenario peg = LoadScenario(DataScenario("peg_in_hole.cfg"));
   const auto body = BuildBody(peg);
   ASSERT_EQ(body->size(), 4 * 4 * 8);
   const deform::DeformationCostModel model(BuildEnvironment(peg), body);
@@ -224,7 +226,7 @@ TEST(ScenarioFiles, SimulatorScenesAreTheOriginalBuildersCellForCell) {
 // it holds, with bit k of the file's k-th [pliant.region.*].
 void ExpectRegions(const std::string& file, const std::vector<std::string>& names,
                    const std::vector<std::function<bool(const Eigen::Vector3d&)>>& expected) {
-  const Scenario scenario = LoadScenario(ScenarioFile(file));
+  const Scenario scenario = LoadScenario(DataScenario(file));
   ASSERT_TRUE(scenario.simulation.has_value()) << file;
   EXPECT_EQ(scenario.simulation->regions, ScenarioRegionSource::kGiven) << file;
   ASSERT_EQ(scenario.regions.size(), names.size()) << file;
@@ -273,7 +275,7 @@ TEST(ScenarioFiles, SimulatorScenesCarryTheBuildersConvexRegions) {
 }
 
 TEST(ScenarioFiles, MultiCostHasTheStoredLayout) {
-  const Scenario scenario = LoadScenario(ScenarioFile("multi_cost.cfg"));
+  const Scenario scenario = LoadScenario(DataScenario("multi_cost.cfg"));
   const auto environment = BuildEnvironment(scenario);
   ASSERT_EQ(environment->geometry().dims(), Eigen::Vector3i(30, 66, 12));
   const DeformationVoxel cheap{0.25f, 0.25f, 1}, dear{0.5f, 0.5f, 2};
@@ -335,7 +337,7 @@ TEST(ScenarioFiles, EveryShippedScenarioLoadsAndBuilds) {
 }
 
 TEST(ScenarioFiles, MutatedFilesThrowOnlyConfigErrors) {
-  std::ifstream in(ScenarioFile("triple_wall.cfg"));
+  std::ifstream in(DataScenario("triple_wall.cfg"));
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string original = buffer.str();

@@ -50,10 +50,12 @@ material = robot
 )" + sim;
 }
 
-Scenario Parse(const std::string& sim, const std::string& name = "t.cfg") { return ParseScenario(Text(sim), name, {}); }
+Scenario ParseSimulation(const std::string& sim, const std::string& name = "t.cfg") {
+  return ParseScenario(Text(sim), name, {});
+}
 
 TEST(ScenarioSimulation, PerAxisValuesDefaultsAndTheThreshold) {
-  const Scenario s = Parse("kp = 0.5\nvelocity_limit = 1 1 0.125\nkd = 0.1\n");
+  const Scenario s = ParseSimulation("kp = 0.5\nvelocity_limit = 1 1 0.125\nkd = 0.1\n");
   ASSERT_TRUE(s.simulation.has_value());
   const sim::ContactSimulatorParams& p = s.simulation->params;
   EXPECT_EQ(p.controller.kp, Eigen::Vector3d::Constant(0.5));
@@ -70,11 +72,11 @@ TEST(ScenarioSimulation, PerAxisValuesDefaultsAndTheThreshold) {
 }
 
 TEST(ScenarioSimulation, NoiseModelsReadTheirKeys) {
-  const Scenario a = Parse("kp = 1\nvelocity_limit = 1\nnoise = additive\nnoise.bound = 0.1 0.1 0.01\n");
+  const Scenario a = ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = additive\nnoise.bound = 0.1 0.1 0.01\n");
   ASSERT_EQ(a.simulation->noise.size(), 3u);
   EXPECT_EQ(std::get<sim::AdditiveNoise>(a.simulation->noise[2]).bound, 0.01);
   EXPECT_EQ(std::get<sim::AdditiveNoise>(a.simulation->noise[0]).stddev, 0.5);
-  const Scenario t = Parse(
+  const Scenario t = ParseSimulation(
       "kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.stddev = 0.3\nnoise.k_prop = 0.2\n"
       "noise.k_min = 0.05\n");
   const auto& thesis = std::get<sim::ThesisNoise>(t.simulation->noise[1]);
@@ -85,50 +87,57 @@ TEST(ScenarioSimulation, NoiseModelsReadTheirKeys) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pliant_scenario_simulation_test";
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "v.csv") << "axis,commanded,actual\n0,0.1,0.12\n0,0.5,0.45\n2,0.2,0.2\n";
-  const Scenario b = Parse("kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = v.csv\nnoise.bins = 1\n",
-                           (dir / "t.cfg").string());
+  const Scenario b = ParseSimulation(
+      "kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = v.csv\nnoise.bins = 1\n", (dir / "t.cfg").string());
   ASSERT_EQ(b.simulation->noise.size(), 3u);
   EXPECT_TRUE(std::holds_alternative<sim::BinnedNoise>(b.simulation->noise[0]));
   EXPECT_TRUE(std::holds_alternative<sim::NoActuationNoise>(b.simulation->noise[1])) << "no samples: exact";
   std::ofstream(dir / "w.csv") << "axis,commanded,actual\n5,0.1,0.12\n";
   PLIANT_EXPECT_THROWS_MESSAGE(
-      Parse("kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = w.csv\n", (dir / "t.cfg").string()),
+      ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = w.csv\n", (dir / "t.cfg").string()),
       ConfigError, "samples of axis 5, the robot has 3 axes");
   PLIANT_EXPECT_THROWS_MESSAGE(
-      Parse("kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = missing.csv\n", (dir / "t.cfg").string()),
+      ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = binned\nnoise.samples = missing.csv\n",
+                      (dir / "t.cfg").string()),
       FileError, "missing.csv");
   std::filesystem::remove_all(dir);
 }
 
 TEST(ScenarioSimulation, BadInputsNameFileLineKeyAndValue) {
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("velocity_limit = 1\n"), ConfigError, "missing required key 'kp'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1 2\nvelocity_limit = 1\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("velocity_limit = 1\n"), ConfigError, "missing required key 'kp'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1 2\nvelocity_limit = 1\n"), ConfigError,
                                "t.cfg:28: [pliant.sim] kp = '1 2': needs 1 value or 3 (one per tangent axis), got 2");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = -1\nvelocity_limit = 1\n"), ConfigError, "kp must be >= 0 (axis 0)");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1 0 1\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = -1\nvelocity_limit = 1\n"), ConfigError,
+                               "kp must be >= 0 (axis 0)");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1 0 1\n"), ConfigError,
                                "velocity_limit must be > 0 (axis 1)");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = nan\nvelocity_limit = 1\n"), ConfigError, "kp = 'nan'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nstiffness = 3\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = nan\nvelocity_limit = 1\n"), ConfigError, "kp = 'nan'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nstiffness = 3\n"), ConfigError,
                                "unknown key 'stiffness'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = gaussian\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = gaussian\n"), ConfigError,
                                "noise = 'gaussian'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = additive\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = additive\n"), ConfigError,
                                "noise = additive needs 'noise.bound'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.k_prop = 1\nnoise.k_min = 0\n"
-                                     "noise.bound = 0.1\n"),
-                               ConfigError, "noise.bound = '0.1': is not used by noise = thesis");
-  EXPECT_TRUE(Parse("kp = 1\nvelocity_limit = 1\nnoise = none\nnoise.bound = 0.1\n").simulation->noise.empty())
+  PLIANT_EXPECT_THROWS_MESSAGE(
+      ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = thesis\nnoise.k_prop = 1\nnoise.k_min = 0\n"
+                      "noise.bound = 0.1\n"),
+      ConfigError, "noise.bound = '0.1': is not used by noise = thesis");
+  EXPECT_TRUE(
+      ParseSimulation("kp = 1\nvelocity_limit = 1\nnoise = none\nnoise.bound = 0.1\n").simulation->noise.empty())
       << "noise = none leaves another model's parameters be";
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nduration = 0\n"), ConfigError, "duration = '0'");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nduration = 1e9\n"), ConfigError, "more than 1e7");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nmicro_step_cells = 2\n"), ConfigError,
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nduration = 0\n"), ConfigError,
+                               "duration = '0'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nduration = 1e9\n"), ConfigError,
+                               "more than 1e7");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nmicro_step_cells = 2\n"), ConfigError,
                                "micro_step_cells = '2': must be in (0, 1]");
-  PLIANT_EXPECT_THROWS_MESSAGE(Parse("kp = 1\nvelocity_limit = 1\nparticles = 0\n"), ConfigError, "particles = '0'");
+  PLIANT_EXPECT_THROWS_MESSAGE(ParseSimulation("kp = 1\nvelocity_limit = 1\nparticles = 0\n"), ConfigError,
+                               "particles = '0'");
 }
 
 // [pliant.region.NAME] sections after a minimal [pliant.sim] (the grid spans (0,0,0)..(2,2,0.1)).
 Scenario ParseRegions(const std::string& sim, const std::string& regions) {
-  return Parse("kp = 1\nvelocity_limit = 1\n" + sim + regions);
+  return ParseSimulation("kp = 1\nvelocity_limit = 1\n" + sim + regions);
 }
 
 TEST(ScenarioSimulation, RegionsAreGivenWithRegionSectionsElseAutomatic) {

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "support/config_error_message.h"
+#include "support/data_files.h"
 #include "support/minimal_scenario.h"
 
 #include <pliant_test/test_data.h>
@@ -23,10 +24,7 @@ namespace {
 using deform::DeformationVoxel;
 
 // The message of the ConfigError thrown by f (fails the test if none is thrown).
-template <typename F>
-std::string ErrorOf(F&& f) {
-  return test::ConfigErrorOf(std::forward<F>(f));
-}
+using test::ConfigErrorOf;
 
 // A small valid R^3 scenario; line numbers are referred to by the tests.
 const char* const kBase = test::kMinimalScenario;
@@ -40,10 +38,10 @@ std::string With(const std::string& from, const std::string& to) {
 }
 
 std::string ParseError(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  return ErrorOf([&] { ParseScenario(text, "s.cfg", overrides); });
+  return ConfigErrorOf([&] { ParseScenario(text, "s.cfg", overrides); });
 }
 
-std::string Fixture(const std::string& name) { return std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/" + name; }
+using test::FixtureScenario;
 
 TEST(Scenario, ReadsTheBaseScenario) {
   const Scenario s = ParseScenario(kBase, "dir/base.cfg");
@@ -167,7 +165,7 @@ TEST(Scenario, ReadsOmplAppProblemsWithMeshes) {
     ASSERT_TRUE(s.meshes.has_value());  // meshes are loaded by BuildEnvironment (omplapp_scenario_test)
     EXPECT_FALSE(s.meshes->world.empty());
     // Strict loading rejects the benchmark sections.
-    EXPECT_NE(ErrorOf([&] { LoadScenario(entry.path().string()); }).find("unknown section [benchmark]"),
+    EXPECT_NE(ConfigErrorOf([&] { LoadScenario(entry.path().string()); }).find("unknown section [benchmark]"),
               std::string::npos);
   }
   EXPECT_GT(files, 0);
@@ -268,8 +266,8 @@ TEST(ScenarioBadInput, NegativeDeformability) {
 }
 
 TEST(ScenarioBadInput, DeformabilityAboveOne) {
-  const std::string message = ErrorOf([] { LoadScenario(Fixture("bad_deformability.cfg")); });
-  EXPECT_EQ(message, Fixture("bad_deformability.cfg") +
+  const std::string message = ConfigErrorOf([] { LoadScenario(FixtureScenario("bad_deformability.cfg")); });
+  EXPECT_EQ(message, FixtureScenario("bad_deformability.cfg") +
                          ":16: [pliant.material.wall] deformability = '1.5': deformability must be in [0, 1]");
 }
 
@@ -290,8 +288,8 @@ TEST(ScenarioBadInput, NonPositiveResolution) {
 }
 
 TEST(ScenarioBadInput, HugeGridExceedsTheMemoryCapBeforeAllocating) {
-  EXPECT_EQ(ErrorOf([] { LoadScenario(Fixture("huge_grid.cfg")); }),
-            Fixture("huge_grid.cfg") +
+  EXPECT_EQ(ConfigErrorOf([] { LoadScenario(FixtureScenario("huge_grid.cfg")); }),
+            FixtureScenario("huge_grid.cfg") +
                 ":14: [pliant.grid] dims = '100000 100000 100000': the grid of 100000 x 100000 x 100000 cells needs "
                 "12000000000000000 bytes, above the cap of 4096 MiB ([pliant.grid] max_memory_mb)");
   // min/max at a tiny resolution blames the resolution.
@@ -306,8 +304,8 @@ TEST(ScenarioBadInput, HugeGridExceedsTheMemoryCapBeforeAllocating) {
 }
 
 TEST(ScenarioBadInput, StartOutsideTheVolume) {
-  EXPECT_EQ(ErrorOf([] { LoadScenario(Fixture("start_outside_volume.cfg")); }),
-            Fixture("start_outside_volume.cfg") +
+  EXPECT_EQ(ConfigErrorOf([] { LoadScenario(FixtureScenario("start_outside_volume.cfg")); }),
+            FixtureScenario("start_outside_volume.cfg") +
                 ":6: [problem] start.y = '0.9': start position (0.1, 0.9) lies outside the volume [(0, 0), (0.6, "
                 "0.6)]");
 }

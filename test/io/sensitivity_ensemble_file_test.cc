@@ -28,7 +28,7 @@ class SensitivityEnsembleFileTest : public test::ScratchDirTest {
   SensitivityEnsembleFileTest() : ScratchDirTest("pliant_ensemble_test") {}
 };
 
-SensitivityEnsembleFile Example() {
+SensitivityEnsembleFile ExampleEnsemble() {
   SensitivityEnsembleFile f;
   f.object_ids = {5, 1, 3};
   f.names = {{1, "L1"}, {5, "H1 (high)"}};
@@ -52,7 +52,7 @@ void ExpectSame(const SensitivityEnsembleFile& r, const SensitivityEnsembleFile&
 }
 
 TEST_F(SensitivityEnsembleFileTest, RoundTripKeepsEveryValue) {
-  const SensitivityEnsembleFile f = Example();
+  const SensitivityEnsembleFile f = ExampleEnsemble();
   WriteSensitivityEnsemble(Path("a.ens"), f);
   ExpectSame(ReadSensitivityEnsemble(Path("a.ens")), f);
   // Absolute values, no names, no provenance.
@@ -157,37 +157,37 @@ TEST_F(SensitivityEnsembleFileTest, InvalidEnsemblesAreNotWritten) {
     PLIANT_EXPECT_INVALID_ARGUMENT(WriteSensitivityEnsemble(Path("x.ens"), f), message);
     EXPECT_FALSE(fs::exists(Path("x.ens"))) << message;
   };
-  SensitivityEnsembleFile f = Example();
+  SensitivityEnsembleFile f = ExampleEnsemble();
   f.replicas.resize(0, 3);
   expect_refused(f, "empty");
-  f = Example();
+  f = ExampleEnsemble();
   f.object_ids = {5, 1};
   expect_refused(f, "2 object ids for 3 columns");
-  f = Example();
+  f = ExampleEnsemble();
   f.object_ids = {5, 1, 5};
   expect_refused(f, "object id 5 is repeated");
-  f = Example();
+  f = ExampleEnsemble();
   f.replicas(2, 2) = -1.0;
   expect_refused(f, "replica 2, object 3: value must be finite and >= 0, got -1");
-  f = Example();
+  f = ExampleEnsemble();
   f.replicas(0, 0) = std::numeric_limits<double>::quiet_NaN();
   expect_refused(f, "replica 0, object 5");
-  f = Example();
+  f = ExampleEnsemble();
   f.replicas(0, 2) = std::numeric_limits<double>::infinity();
   expect_refused(f, "got inf");
-  f = Example();
+  f = ExampleEnsemble();
   f.reference = 4;
   expect_refused(f, "reference object 4 is not one of the objects (5 1 3)");
-  f = Example();
+  f = ExampleEnsemble();
   f.replicas(1, 1) = 2.0;
   expect_refused(f, "replica 1: the reference object 1 must be 1");
-  f = Example();
+  f = ExampleEnsemble();
   f.names[8] = "ghost";
   expect_refused(f, "object 8, which is not one of the objects");
-  f = Example();
+  f = ExampleEnsemble();
   f.source = "two\nlines";
   expect_refused(f, "must be one line");
-  f = Example();
+  f = ExampleEnsemble();
   f.names[3] = " padded";
   expect_refused(f, "the name of object 3");
 }

@@ -1,4 +1,4 @@
-# Tests of the learning layer (one executable per file).
+# Tests of the learning layer (one executable per file unless PLIANT_UNITY_TESTS).
 # The probe-insertion task (issue 12).
 pliant_add_test(learning_probe_task_test probe_task_test.cc)
 if(PLIANT_WITH_OMPL)  # needs pliant::io

@@ -29,7 +29,7 @@ Eigen::Isometry3d Down(const Eigen::Vector3d& p) {
 }
 
 // A turning, descending demonstration resampled at 1 mm of translation: 41 poses.
-std::vector<Eigen::Isometry3d> Demonstration() {
+std::vector<Eigen::Isometry3d> DemonstrationPoses() {
   Eigen::Isometry3d end = Down({0.0, 0.0, 0.07});
   end.linear() = end.linear() * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
   return ResampleUniform({Down({0.0, 0.0, 0.11}), end}, 0.001, PoseMetric{0.0});
@@ -67,7 +67,7 @@ double RoughnessRatio(const std::vector<Eigen::Isometry3d>& demo, const Demonstr
 }
 
 GTEST_TEST(DemonstrationSampler, SamplesKeepLengthAndEndpointsAndMoveTheInterior) {
-  const auto demo = Demonstration();
+  const auto demo = DemonstrationPoses();
   ASSERT_EQ(demo.size(), 41u);
   core::Rng rng(11);
   const DemonstrationSamplerResult r = SampleAroundDemonstration(demo, Params(12), kAcceptAll, rng);
@@ -99,7 +99,7 @@ GTEST_TEST(DemonstrationSampler, NoiseFollowsTheTentEnvelope) {
   }
   EXPECT_DOUBLE_EQ(TentEnvelope(4)[1], 2.0 / 3.0);  // even count: the peak falls between steps
   // Empirical per-axis standard deviation at step t ≈ σ·e(t).
-  const auto demo = Demonstration();
+  const auto demo = DemonstrationPoses();
   DemonstrationSamplerParams p = Params(600);
   core::Rng rng(3);
   const DemonstrationSamplerResult r = SampleAroundDemonstration(demo, p, kAcceptAll, rng);
@@ -116,7 +116,7 @@ GTEST_TEST(DemonstrationSampler, NoiseFollowsTheTentEnvelope) {
 }
 
 GTEST_TEST(DemonstrationSampler, SmoothedNoiseIsFarLessJaggedThanWhiteNoise) {
-  const auto demo = Demonstration();
+  const auto demo = DemonstrationPoses();
   DemonstrationSamplerParams smooth = Params(50), white = Params(50);
   white.smoothing_steps = 0.0;
   core::Rng a(5), b(5);
@@ -141,7 +141,7 @@ GTEST_TEST(DemonstrationSampler, SmoothedNoiseIsFarLessJaggedThanWhiteNoise) {
 }
 
 GTEST_TEST(DemonstrationSampler, DeterministicPerSeed) {
-  const auto demo = Demonstration();
+  const auto demo = DemonstrationPoses();
   core::Rng a(42), b(42), c(43);
   const auto ra = SampleAroundDemonstration(demo, Params(5), kAcceptAll, a);
   const auto rb = SampleAroundDemonstration(demo, Params(5), kAcceptAll, b);
@@ -232,7 +232,7 @@ GTEST_TEST(DemonstrationSampler, PredicateRejectionsAreCountedAndAcceptedSamples
 }
 
 GTEST_TEST(DemonstrationSampler, BadInputThrowsNamingIt) {
-  const auto demo = Demonstration();
+  const auto demo = DemonstrationPoses();
   core::Rng rng(1);
   const auto bad = [&](auto mutate, const char* what) {
     DemonstrationSamplerParams p;

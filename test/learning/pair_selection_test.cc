@@ -12,11 +12,12 @@
 #include <gtest/gtest.h>
 
 #include "support/expect_throws_message.h"
+#include "support/non_finite.h"
 
 namespace pliant::learning {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 // B × 3 replicas for objects (1, 2, 3): S_1 = 1 exactly, S_2 = 3·exp(±spread_2), S_3 = 9·exp(±spread_3)
 // (alternating signs, so the log ratio to object 1 has sample sd spread·sqrt(B/(B−1))).

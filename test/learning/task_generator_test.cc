@@ -20,13 +20,13 @@ namespace {
 using deform::DeformationVoxel;
 using Environment = grid::VoxelGrid<DeformationVoxel>;
 
-constexpr double kRes = 0.01;
+constexpr double kGapSceneResolution = 0.01;
 
 // 24 × 16 × 16 cells of 1 cm at the origin: object 1 in cells x [4, 10), object 2 in x [14, 20),
 // both y, z [4, 12): a gap of cells x 10..13 (4 cm) and a 4-cell margin all round.
-std::shared_ptr<Environment> TwoBoxes() {
-  auto env = std::make_shared<Environment>(grid::GridGeometry(Eigen::Isometry3d::Identity(), kRes, {24, 16, 16}),
-                                           DeformationVoxel::Empty());
+std::shared_ptr<Environment> TwoBoxesWithGap() {
+  auto env = std::make_shared<Environment>(
+      grid::GridGeometry(Eigen::Isometry3d::Identity(), kGapSceneResolution, {24, 16, 16}), DeformationVoxel::Empty());
   for (int i = 0; i < 24; ++i)
     for (int j = 4; j < 12; ++j)
       for (int k = 4; k < 12; ++k) {
@@ -54,7 +54,7 @@ grid::GridIndex CellOf(const Environment& env, const Eigen::Vector3d& p) {
 }
 
 GTEST_TEST(TaskGenerator, EdgePointsAreTheMiddleOfTheGap) {
-  const auto env = TwoBoxes();
+  const auto env = TwoBoxesWithGap();
   const TaskGenerator gen(env, SyntheticParams());
   EXPECT_EQ(gen.object_ids(), (std::vector<std::uint32_t>{1, 2}));
   EXPECT_TRUE(gen.HasObject(2));
@@ -77,7 +77,7 @@ GTEST_TEST(TaskGenerator, EdgePointsAreTheMiddleOfTheGap) {
 }
 
 GTEST_TEST(TaskGenerator, WatershedIsFiniteInsideTheGapAndInfiniteOutside) {
-  const auto env = TwoBoxes();
+  const auto env = TwoBoxesWithGap();
   const TaskGenerator gen(env, SyntheticParams());
   // Deep in the gap the field is flat along the gap (a plateau of local maxima) ...
   for (const grid::GridIndex& c : {grid::GridIndex(11, 8, 8), grid::GridIndex(12, 6, 9)}) {
@@ -90,7 +90,7 @@ GTEST_TEST(TaskGenerator, WatershedIsFiniteInsideTheGapAndInfiniteOutside) {
   ASSERT_TRUE(from_side.has_value());
   const grid::GridIndex m = CellOf(*env, *from_side);
   EXPECT_TRUE(m.x() == 11 || m.x() == 12) << m.transpose();
-  EXPECT_NEAR(gen.sdf().CellValue(m), 2 * kRes, 1e-8);
+  EXPECT_NEAR(gen.sdf().CellValue(m), 2 * kGapSceneResolution, 1e-8);
   // ... while the open space around the pair rises to the border and out of the grid, from the
   // margin, from above the gap and from inside a box.
   for (const grid::GridIndex& c : {grid::GridIndex(1, 8, 8), grid::GridIndex(0, 0, 0), grid::GridIndex(11, 14, 8),
@@ -110,7 +110,7 @@ GTEST_TEST(TaskGenerator, WatershedIsFiniteInsideTheGapAndInfiniteOutside) {
 }
 
 GTEST_TEST(TaskGenerator, TargetsAreInTheShellInTheGapAndDeterministic) {
-  const auto env = TwoBoxes();
+  const auto env = TwoBoxesWithGap();
   const TaskGeneratorParams p = SyntheticParams();
   const TaskGenerator gen(env, p);
   const auto edges = gen.EdgePoints(ObjectPair(1, 2));
@@ -138,7 +138,7 @@ GTEST_TEST(TaskGenerator, TargetsAreInTheShellInTheGapAndDeterministic) {
 }
 
 GTEST_TEST(TaskGenerator, StatusesForUnknownObjectsNoGapAndImpossibleClearance) {
-  const auto env = TwoBoxes();
+  const auto env = TwoBoxesWithGap();
   core::Rng rng(1);
   const TaskGenerator gen(env, SyntheticParams());
   const TaskGenerationResult unknown = gen.Generate(ObjectPair(1, 7), rng);
@@ -152,8 +152,8 @@ GTEST_TEST(TaskGenerator, StatusesForUnknownObjectsNoGapAndImpossibleClearance) 
   EXPECT_EQ(near_only.Generate(ObjectPair(1, 2), rng).status, TaskGenerationStatus::kNoEdgePoints);
   EXPECT_TRUE(near_only.PairsWithEdgePoints().empty());
   // Touching boxes that fill the grid's cross-section: no free cell between them.
-  auto touching = std::make_shared<Environment>(grid::GridGeometry(Eigen::Isometry3d::Identity(), kRes, {12, 4, 4}),
-                                                DeformationVoxel::Empty());
+  auto touching = std::make_shared<Environment>(
+      grid::GridGeometry(Eigen::Isometry3d::Identity(), kGapSceneResolution, {12, 4, 4}), DeformationVoxel::Empty());
   for (std::int64_t c = 0; c < touching->num_cells(); ++c)
     (*touching)[c] = DeformationVoxel{0.5f, 1.0f, touching->geometry().IndexOf(c).x() < 6 ? 1u : 2u};
   const TaskGenerationResult no_gap = TaskGenerator(touching, SyntheticParams()).Generate(ObjectPair(1, 2), rng);
@@ -183,7 +183,7 @@ GTEST_TEST(TaskGenerator, WithTargetCopiesTheParamsAndValidates) {
 }
 
 GTEST_TEST(TaskGenerator, BadInputThrowsNamingIt) {
-  const auto env = TwoBoxes();
+  const auto env = TwoBoxesWithGap();
   PLIANT_EXPECT_INVALID_ARGUMENT(TaskGenerator(nullptr), "environment must not be null");
   const auto bad = [&](auto mutate, const char* what) {
     TaskGeneratorParams p;

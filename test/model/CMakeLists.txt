@@ -1,4 +1,4 @@
-# Tests of the model layer (one executable per file; header-only, Eigen only).
+# Tests of the model layer (one executable per file unless PLIANT_UNITY_TESTS; header-only, Eigen only).
 pliant_add_test(model_triangle_mesh_test triangle_mesh_test.cc)
 pliant_add_test(model_voxelize_test voxelize_test.cc)
 pliant_add_test(model_kinematic_tree_test kinematic_tree_test.cc)

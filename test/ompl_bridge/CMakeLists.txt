@@ -1,4 +1,4 @@
-# Tests of the ompl_bridge layer (one executable per file; gtest_discover_tests runs every
+# Tests of the ompl_bridge layer (one executable per file unless PLIANT_UNITY_TESTS; gtest_discover_tests runs every
 # case in its own process, so each case's ompl::RNG::setSeed at start-up is honoured).
 foreach(name
     rigid_body_space_test
@@ -8,11 +8,13 @@ foreach(name
     deformation_objectives_test
     learned_deformation_objective_test
     motion_cost_cache_test
-    stock_planners_test
-    route_test
-    threads_test
     deformation_astar_planner_test)
   pliant_add_test(ompl_bridge_${name} ${name}.cc LIBS pliant::ompl)
+endforeach()
+# They seed OMPL's process-wide RNG in a static initialiser, before any OMPL RNG exists: in an
+# executable shared with other files, another file's seed could win (PLIANT_UNITY_TESTS).
+foreach(name stock_planners_test route_test threads_test)
+  pliant_add_test(ompl_bridge_${name} ${name}.cc OWN_EXECUTABLE LIBS pliant::ompl)
 endforeach()
 # Allocates and solves with every registered planner (LazyPRM*, SST, SORRT* leak in OMPL 1.5.2).
 pliant_add_test(ompl_bridge_planner_registry_test planner_registry_test.cc OMPL_LEAKS LIBS pliant::ompl)

@@ -25,6 +25,8 @@
 
 #include "pliant_test/test_data.h"
 
+#include "support/data_files.h"
+
 namespace pliant::ompl_bridge {
 using namespace app;  // scenario files in, OMPL problems out
 namespace {
@@ -32,12 +34,12 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-std::string Scenario(const std::string& name) { return std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/" + name; }
+using test::DataScenario;
 
 DeformationProblem Problem(const std::string& file, const std::vector<std::string>& overrides = {}) {
   ProblemOptions options;
   options.planner_name = "gradienttrrt";
-  return MakeDeformationProblem(io::LoadScenario(Scenario(file), overrides), options);
+  return MakeDeformationProblem(io::LoadScenario(DataScenario(file), overrides), options);
 }
 
 /// Solves `problem` with the registry's "gradienttrrt" and re-validates the path.

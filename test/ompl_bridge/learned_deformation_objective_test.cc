@@ -22,6 +22,8 @@
 
 #include "ompl_bridge/planning_fixture.h"
 
+#include "support/non_finite.h"
+
 namespace pliant::ompl_bridge {
 namespace {
 namespace ob = ompl::base;
@@ -30,7 +32,7 @@ using deform::DeformationVoxel;
 using grid::GridIndex;
 
 constexpr double kRes = 0.05;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 constexpr std::uint32_t kA = 1, kB = 2, kWall = 3;
 
 // Fills cells [lo, hi) of every z layer of `env` with `v`.

@@ -25,7 +25,7 @@ namespace ob = ompl::base;
 using testing::ProbeScene;
 using V3 = Eigen::Vector3d;
 
-const std::string kScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
+const std::string kProbeInsertionScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
 
 // The shipped probe (7.5 mm radius) is wider than the scene's 1 cm gaps, so every insertion is a
 // narrow passage that RRT-Connect rarely threads within seconds (docs/decisions.md, "Learning
@@ -34,7 +34,8 @@ const std::vector<std::string> kThinProbe = {"pliant.probe:radius=0.0025", "plia
 
 TEST(ProbeInsertionPlanner, SolvesTheProbeInsertionScene) {
   ompl::RNG::setSeed(5);
-  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(kScenario, kThinProbe), {});
+  const app::DeformationProblem problem =
+      app::MakeDeformationProblem(io::LoadScenario(kProbeInsertionScenario, kThinProbe), {});
   ASSERT_NE(problem.probe, nullptr);
   og::SimpleSetup& setup = *problem.setup;
   const auto* region = dynamic_cast<const ProbeGoalRegion*>(setup.getGoal().get());
@@ -58,7 +59,7 @@ TEST(ProbeInsertionPlanner, SolvesTheProbeInsertionScene) {
 }
 
 TEST(ProbeInsertionPlanner, ScenarioStatesAreExplainedByThePunctureChecker) {
-  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(kScenario), {});
+  const app::DeformationProblem problem = app::MakeDeformationProblem(io::LoadScenario(kProbeInsertionScenario), {});
   // The probe lying on the table, its tail behind the table plane.
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = V3(0.0, 0.0, 0.02);

@@ -27,12 +27,12 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-const std::string kScenario = std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg";
+const std::string kFoldingArmScenario = std::string(PLIANT_TEST_FIXTURE_DIR) + "/scenarios/folding_arm.cfg";
 
 RobotProblem Make(const std::vector<std::string>& overrides = {}) {
   ProblemOptions options;
   options.planner_name = "rrtconnect";
-  return MakeRobotProblem(io::LoadRobotScenario(kScenario, overrides), options);
+  return MakeRobotProblem(io::LoadRobotScenario(kFoldingArmScenario, overrides), options);
 }
 
 bool Valid(const RobotProblem& p, const Eigen::VectorXd& q) {
@@ -111,12 +111,14 @@ TEST(RobotValidity, RrtConnectNeverReturnsASelfCollidingPath) {
 
 TEST(RobotValidity, StartOrGoalInCollisionIsRejectedNamingThePair) {
   PLIANT_EXPECT_INVALID_ARGUMENT(Make({"problem:start.q=0 2.84 2.84 0"}),
-                                 kScenario + ": start.q is in collision: l1 touches l3 (exact self-collision check; if "
-                                             "these links may touch, list them in [pliant.robot] self_collision.ignore)");
+                                 kFoldingArmScenario +
+                                     ": start.q is in collision: l1 touches l3 (exact self-collision check; if "
+                                     "these links may touch, list them in [pliant.robot] self_collision.ignore)");
   EXPECT_NO_THROW(Make({"problem:start.q=0 2.84 2.84 0", "pliant.robot:self_collision.ignore=l3 l1"}));
   PLIANT_EXPECT_INVALID_ARGUMENT(Make({"problem:goal.q=-2.356 0 0 0"}),
-                                 kScenario + ": goal.q is in collision: l3 touches environment (exact check of the "
-                                             "rigid shapes)");
+                                 kFoldingArmScenario +
+                                     ": goal.q is in collision: l3 touches environment (exact check of the "
+                                     "rigid shapes)");
 }
 
 TEST(RobotValidity, RejectsACheckerForAnotherTree) {

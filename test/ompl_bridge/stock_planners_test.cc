@@ -25,7 +25,7 @@ namespace ob = ompl::base;
 using testing::MakeProblem;
 
 constexpr unsigned kSeed = 1;
-const bool kSeeded = [] {
+const bool kStockPlannersSeedSet = [] {
   ompl::RNG::setSeed(kSeed);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   return true;
@@ -42,7 +42,7 @@ struct Case {
 };
 
 void SolveScene(Scene scene_kind, const Case& c) {
-  ASSERT_TRUE(kSeeded);
+  ASSERT_TRUE(kStockPlannersSeedSet);
   const bool triple = scene_kind == Scene::kTripleWall;
   const auto p = triple ? MakeProblem(test::TripleWall(1), RigidBodySpace::kTranslation3)
                         : MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);

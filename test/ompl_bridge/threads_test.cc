@@ -19,7 +19,7 @@ namespace ob = ompl::base;
 using deform::PathCostVariant;
 using testing::MakeProblem;
 
-const bool kSeeded = [] {
+const bool kThreadsSeedSet = [] {
   ompl::RNG::setSeed(3);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   return true;
@@ -37,7 +37,7 @@ struct Answers {
 };
 
 TEST(Threads, ConcurrentQueriesMatchSingleThreadedAnswers) {
-  ASSERT_TRUE(kSeeded);
+  ASSERT_TRUE(kThreadsSeedSet);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const std::vector<ob::OptimizationObjectivePtr> objectives = {
       std::make_shared<DeformationIntegralObjective>(p->si, p->model, *p->map),
@@ -95,7 +95,7 @@ TEST(Threads, ConcurrentQueriesMatchSingleThreadedAnswers) {
 void ExpectMultiThreadedSolve(test::TestScene scene, RigidBodySpace kind, const std::string& planner_name,
                               const std::map<std::string, std::string>& params, bool with_objective,
                               const ob::PlannerTerminationCondition& ptc, const std::string& what) {
-  ASSERT_TRUE(kSeeded);
+  ASSERT_TRUE(kThreadsSeedSet);
   const auto p = MakeProblem(scene, kind);
   ob::OptimizationObjectivePtr objective;
   if (with_objective) objective = std::make_shared<DeformationIntegralObjective>(p->si, p->model, *p->map);

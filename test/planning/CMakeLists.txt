@@ -1,4 +1,4 @@
-# Tests of the planning layer (one executable per file).
+# Tests of the planning layer (one executable per file unless PLIANT_UNITY_TESTS).
 pliant_add_test(planning_deformation_astar_test deformation_astar_test.cc)
 # RRT tree engine, T-RRT transition test, GradienT-RRT core.
 pliant_add_test(planning_rrt_tree_test rrt_tree_test.cc)

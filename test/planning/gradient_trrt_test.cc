@@ -15,10 +15,12 @@
 
 #include <support/expect_throws_message.h>
 
+#include "support/non_finite.h"
+
 namespace pliant::planning {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 /// The unit square with a cost bump c(x) = 10·max(0, 1 − |x − m|²/r²), m = (0.5, 0.5),
 /// r = 0.25, whose centre disc of radius 0.05 is invalid. Motion cost: mechanical work (the

@@ -11,10 +11,12 @@
 
 #include <support/expect_throws_message.h>
 
+#include "support/non_finite.h"
+
 namespace pliant::planning {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using test::kInf;
 
 TEST(TransitionTestTest, DefaultsAreOmplTrrts) {
   const TransitionTestParams p;

@@ -29,12 +29,12 @@
 namespace pliant::sim {
 namespace {
 
-constexpr double kRes = 0.1;
+constexpr double kWorldResolution = 0.1;
 
 /// A 20³ grid of 0.1 m cells from the origin, rigid where `inside(cell centre)`.
 std::shared_ptr<const grid::VoxelGrid<deform::DeformationVoxel>> World(
     const std::function<bool(const Eigen::Vector3d&)>& inside) {
-  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), kRes, grid::GridIndex(20, 20, 20));
+  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), kWorldResolution, grid::GridIndex(20, 20, 20));
   auto world = std::make_shared<grid::VoxelGrid<deform::DeformationVoxel>>(g, deform::DeformationVoxel::Empty());
   for (std::int64_t i = 0; i < g.num_cells(); ++i)
     if (inside(g.CellCenter(g.IndexOf(i)))) (*world)[i] = deform::DeformationVoxel::Rigid(1.0f, 1);
@@ -86,8 +86,8 @@ TEST(ContactSimulator, APointPushedDiagonallyIntoAFloorSlidesToTheTargetsProject
   EXPECT_TRUE(r.stuck) << "pressing into the floor at the projection is a stall";
   EXPECT_NEAR(r.q.x(), 1.2, 1e-3);
   EXPECT_NEAR(r.q.y(), 0.9, 1e-3);
-  EXPECT_NEAR(r.q.z(), 0.5, 0.125 * kRes) << "on the surface, within a micro-step";
-  EXPECT_GE(Sdf(sim, r.q), -0.001 * kRes) << "no penetration beyond the tolerance";
+  EXPECT_NEAR(r.q.z(), 0.5, 0.125 * kWorldResolution) << "on the surface, within a micro-step";
+  EXPECT_GE(Sdf(sim, r.q), -0.001 * kWorldResolution) << "no penetration beyond the tolerance";
   EXPECT_EQ(r.resolver_failures, 0);
   EXPECT_EQ(r.stop, SimulationStop::kDuration);
 }
@@ -101,7 +101,7 @@ TEST(ContactSimulator, EveryRecordedConfigurationIsOutOfMaterial) {
   ASSERT_EQ(static_cast<int>(r.trajectory.size()), r.control_steps + 1);
   EXPECT_EQ(r.trajectory.front(), Eigen::VectorXd(Eigen::Vector3d(0.5, 0.5, 0.8)));
   EXPECT_EQ(r.trajectory.back(), r.q);
-  for (const Eigen::VectorXd& q : r.trajectory) EXPECT_GE(Sdf(sim, q), -0.001 * kRes) << q.transpose();
+  for (const Eigen::VectorXd& q : r.trajectory) EXPECT_GE(Sdf(sim, q), -0.001 * kWorldResolution) << q.transpose();
 }
 
 TEST(ContactSimulator, AFreeMotionReachesItsTargetAndStopsAtTheShortcut) {
@@ -112,7 +112,7 @@ TEST(ContactSimulator, AFreeMotionReachesItsTargetAndStopsAtTheShortcut) {
   EXPECT_TRUE(r.reached);
   EXPECT_FALSE(r.stuck);
   EXPECT_EQ(r.stop, SimulationStop::kShortcut);
-  EXPECT_LE((r.q - Eigen::Vector3d(1.5, 1.2, 1.4)).norm(), kRes);  // shortcut: half of two cells
+  EXPECT_LE((r.q - Eigen::Vector3d(1.5, 1.2, 1.4)).norm(), kWorldResolution);  // shortcut: half of two cells
   EXPECT_LT(r.control_steps, 100);
 }
 
@@ -131,9 +131,9 @@ TEST(ContactSimulator, APegPushedIntoACornerSticksOutOfMaterial) {
   EXPECT_FALSE(r.reached);
   // Pressed into the corner: the peg rests against the three surfaces, within the rounding of
   // a concave corner by the trilinear SDF (its zero level cuts the corner by up to ~1/3 cell).
-  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(r.q[axis], 0.6, 0.4 * kRes) << "axis " << axis;
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(r.q[axis], 0.6, 0.4 * kWorldResolution) << "axis " << axis;
   const Eigen::Isometry3d X = robot->BodyPoses(r.q)[0];
-  for (const Eigen::Vector3d& p_B : peg) EXPECT_GE(Sdf(sim, X * p_B), -0.001 * kRes);
+  for (const Eigen::Vector3d& p_B : peg) EXPECT_GE(Sdf(sim, X * p_B), -0.001 * kWorldResolution);
 }
 
 // Normals that point into the floor (a mesh of its top face wound inward) make every resolve
@@ -152,8 +152,8 @@ TEST(ContactSimulator, AFailedResolveReturnsTheLastValidConfiguration) {
     EXPECT_EQ(r.stop, SimulationStop::kResolveFailed);
     EXPECT_EQ(r.resolver_failures, 1);
     EXPECT_TRUE(r.stuck);
-    EXPECT_GE(Sdf(sim, r.q), -0.001 * kRes);
-    EXPECT_LE(r.q.z(), 0.5 + 0.125 * kRes + 1e-9) << "the micro-step before the contact";
+    EXPECT_GE(Sdf(sim, r.q), -0.001 * kWorldResolution);
+    EXPECT_LE(r.q.z(), 0.5 + 0.125 * kWorldResolution + 1e-9) << "the micro-step before the contact";
     EXPECT_GE(r.resolver_iterations, sim.params().max_resolver_iterations);
   }
   {
@@ -163,7 +163,7 @@ TEST(ContactSimulator, AFailedResolveReturnsTheLastValidConfiguration) {
     const SimulationResult r = sim.Simulate(start, target, {}, nullptr);
     EXPECT_EQ(r.stop, SimulationStop::kDuration);
     EXPECT_GT(r.resolver_failures, 1);
-    EXPECT_GE(Sdf(sim, r.q), -0.001 * kRes);
+    EXPECT_GE(Sdf(sim, r.q), -0.001 * kWorldResolution);
   }
 }
 
@@ -176,7 +176,7 @@ TEST(ContactSimulator, ForbiddenContactsEndTheMotionBeforeTheContact) {
   EXPECT_EQ(r.stop, SimulationStop::kContactForbidden);
   EXPECT_TRUE(r.contact);
   EXPECT_EQ(r.resolver_iterations, 0);
-  EXPECT_GE(Sdf(sim, r.q), -0.001 * kRes);
+  EXPECT_GE(Sdf(sim, r.q), -0.001 * kWorldResolution);
 }
 
 // An L-shaped SE(2) body in a room, with noise on every axis.
@@ -229,7 +229,7 @@ TEST(ContactSimulator, NoisyParticlesAreIdenticalForOneTwoAndFourThreads) {
   EXPECT_GT(spread, 0.01);
   const auto other = SimulateParticles(sim, {room.start}, room.target, 24, room.noise, 78, 2);
   EXPECT_NE(other[0].q, one[0].q);
-  for (const SimulationResult& r : one) EXPECT_GE(room.robot->Clearance(r.q), -0.001 * kRes - 1e-9);
+  for (const SimulationResult& r : one) EXPECT_GE(room.robot->Clearance(r.q), -0.001 * kWorldResolution - 1e-9);
 }
 
 // A fast push deep into a floor (5 cells of into-surface motion per control step): the §4.5
@@ -274,8 +274,8 @@ TEST(ContactSimulator, TheContactControllerSlidesWithFewerMicroSteps) {
   for (const SimulationResult* r : {&plain, &adjusted}) {
     EXPECT_NEAR(r->q.x(), 1.4, 1e-3);
     EXPECT_NEAR(r->q.y(), 1.2, 1e-3);
-    EXPECT_NEAR(r->q.z(), 0.5, 0.125 * kRes);
-    EXPECT_GE(Sdf(sim, r->q), -0.001 * kRes);
+    EXPECT_NEAR(r->q.z(), 0.5, 0.125 * kWorldResolution);
+    EXPECT_GE(Sdf(sim, r->q), -0.001 * kWorldResolution);
   }
   EXPECT_LT(adjusted.micro_steps, plain.micro_steps);
   EXPECT_LT(adjusted.resolver_iterations, plain.resolver_iterations);
@@ -307,8 +307,8 @@ TEST(ContactSimulator, AnArmsTipSlidesAlongAWallThroughTheSameSeam) {
   const SimulationResult r = sim.Simulate(Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-1.2, 0.6), {}, nullptr);
   const Eigen::Vector3d tip = robot->BodyPoses(r.q)[l2] * Eigen::Vector3d(0.0, 0.5, 0.0);
   EXPECT_TRUE(r.contact);
-  EXPECT_NEAR(tip.x(), 1.3, 0.125 * kRes + 1e-3) << "the tip rests on the wall";
-  EXPECT_GE(Sdf(sim, tip), -0.001 * kRes);
+  EXPECT_NEAR(tip.x(), 1.3, 0.125 * kWorldResolution + 1e-3) << "the tip rests on the wall";
+  EXPECT_GE(Sdf(sim, tip), -0.001 * kWorldResolution);
 }
 
 // A fixed rod on the base (x = 1.3, y from 0.4 to 0.8) and a link rod swinging about z at
@@ -369,8 +369,8 @@ TEST(ContactSimulator, SelfCollisionPairsStopALinkAtAnother) {
   EXPECT_FALSE(r.reached);
   EXPECT_TRUE(r.stuck) << "a rod pushed into a rod has nowhere to slide";
   // Points stay about half a cell (the field's zero level) from the other body's points.
-  for (const Eigen::VectorXd& q : r.trajectory) EXPECT_GT(RodGap(arm, q), 0.4 * kRes) << q.transpose();
-  EXPECT_LT(RodGap(arm, r.q), 0.8 * kRes) << "it ends against the base's rod";
+  for (const Eigen::VectorXd& q : r.trajectory) EXPECT_GT(RodGap(arm, q), 0.4 * kWorldResolution) << q.transpose();
+  EXPECT_LT(RodGap(arm, r.q), 0.8 * kWorldResolution) << "it ends against the base's rod";
   EXPECT_FALSE(sim.IsFree(target));
   EXPECT_TRUE(sim.IsFree(start));
   // The self-collision broad phase (cached bounds in the other body's field) changes nothing.
@@ -420,7 +420,7 @@ TEST(ContactSimulator, RejectsBadInputs) {
   PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(robot, nullptr, p), std::invalid_argument, "reached_distance");
   PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(robot, nullptr, Params(2)), std::invalid_argument,
                                "controller has 2 axes, the robot 3");
-  const grid::GridGeometry other(Eigen::Isometry3d::Identity(), kRes, grid::GridIndex(10, 10, 10));
+  const grid::GridGeometry other(Eigen::Isometry3d::Identity(), kWorldResolution, grid::GridIndex(10, 10, 10));
   auto other_sdf = std::make_shared<const grid::SignedDistanceField>(
       grid::BuildSignedDistanceField(grid::VoxelGrid<std::uint8_t>(other, 0), [](std::uint8_t v) { return v != 0; }));
   PLIANT_EXPECT_THROWS_MESSAGE(ContactSimulator(robot, std::make_shared<const SurfaceNormalGrid>(other_sdf), Params(3)),

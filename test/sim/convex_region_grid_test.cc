@@ -20,12 +20,12 @@
 namespace pliant::sim {
 namespace {
 
-constexpr double kRes = 0.1;
+constexpr double kFieldResolution = 0.1;
 
 // A grid of 0.1 m cells from the origin, occupied where `filled(centre)`.
 std::shared_ptr<const grid::SignedDistanceField> Field(const grid::GridIndex& dims,
                                                        const std::function<bool(const Eigen::Vector3d&)>& filled) {
-  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), kRes, dims);
+  const grid::GridGeometry g(Eigen::Isometry3d::Identity(), kFieldResolution, dims);
   grid::VoxelGrid<std::uint8_t> occupied(g, 0);
   for (std::int64_t i = 0; i < g.num_cells(); ++i) occupied[i] = filled(g.CellCenter(g.IndexOf(i))) ? 1 : 0;
   return std::make_shared<const grid::SignedDistanceField>(

@@ -13,6 +13,10 @@
 
 namespace pliant::test {
 
+/// Every out-of-bounds policy, for tests that must hold under each.
+inline constexpr deform::OutOfBoundsPolicy kOutOfBoundsPolicies[] = {
+    deform::OutOfBoundsPolicy::kFree, deform::OutOfBoundsPolicy::kRigid, deform::OutOfBoundsPolicy::kInfeasible};
+
 /// Rigid = S 1, D 0; soft = S 0.5, D 0.5 (thesis §3.3.1).
 inline deform::DeformationVoxel Rigid(std::uint32_t id) { return {0.0f, 1.0f, id}; }
 inline deform::DeformationVoxel Soft(std::uint32_t id) { return {0.5f, 0.5f, id}; }
