@@ -12,10 +12,9 @@ namespace pliant::model {
 namespace {
 
 using test::BoxTop;
-using test::MakeBoxMesh;
 
 TEST(TriangleMesh, BoxMeasures) {
-  const TriangleMesh box = MakeBoxMesh({0, 0, 0}, {1, 2, 3});
+  const TriangleMesh box = test::MakeBoxMesh({0, 0, 0}, {1, 2, 3});
   EXPECT_EQ(box.num_triangles(), 12u);
   EXPECT_EQ(box.num_vertices(), 8u);
   EXPECT_NEAR(ComputeSurfaceArea(box), 22.0, 1e-12);  // 2 (1·2 + 1·3 + 2·3)
@@ -26,7 +25,7 @@ TEST(TriangleMesh, BoxMeasures) {
 }
 
 TEST(TriangleMesh, VolumeIsIndependentOfTheOriginAndFlipsWithOrientation) {
-  TriangleMesh box = MakeBoxMesh({10, -20, 30}, {11, -18, 33});
+  TriangleMesh box = test::MakeBoxMesh({10, -20, 30}, {11, -18, 33});
   EXPECT_NEAR(ComputeSignedVolume(box), 6.0, 1e-9);
   for (auto& t : box.triangles) std::swap(t[1], t[2]);
   EXPECT_NEAR(ComputeSignedVolume(box), -6.0, 1e-9);
@@ -42,7 +41,7 @@ TEST(TriangleMesh, IcosphereApproachesTheSphere) {
 }
 
 TEST(TriangleMesh, MirrorTransformKeepsOutwardOrientation) {
-  const TriangleMesh box = MakeBoxMesh({0, 0, 0}, {1, 2, 3});
+  const TriangleMesh box = test::MakeBoxMesh({0, 0, 0}, {1, 2, 3});
   Eigen::Affine3d mirror = Eigen::Affine3d::Identity();
   mirror.linear() = Eigen::Vector3d(-1, 1, 1).asDiagonal();
   mirror.translation() = Eigen::Vector3d(5, 0, 0);
@@ -55,8 +54,8 @@ TEST(TriangleMesh, MirrorTransformKeepsOutwardOrientation) {
 }
 
 TEST(TriangleMesh, AppendShiftsIndices) {
-  TriangleMesh all = MakeBoxMesh({0, 0, 0}, {1, 1, 1});
-  AppendMesh(MakeBoxMesh({2, 0, 0}, {3, 1, 1}), &all);
+  TriangleMesh all = test::MakeBoxMesh({0, 0, 0}, {1, 1, 1});
+  AppendMesh(test::MakeBoxMesh({2, 0, 0}, {3, 1, 1}), &all);
   EXPECT_EQ(all.num_triangles(), 24u);
   EXPECT_EQ(all.num_vertices(), 16u);
   EXPECT_EQ(all.triangles[12], Eigen::Vector3i(8, 10, 11));
@@ -65,18 +64,18 @@ TEST(TriangleMesh, AppendShiftsIndices) {
 }
 
 TEST(TriangleMesh, OpenBoxHasNoMeaningfulVolumeButAnArea) {
-  const TriangleMesh open = MakeBoxMesh({0, 0, 0}, {1, 1, 1}, BoxTop::kMissing);
+  const TriangleMesh open = test::MakeBoxMesh({0, 0, 0}, {1, 1, 1}, BoxTop::kMissing);
   EXPECT_EQ(open.num_triangles(), 10u);
   EXPECT_NEAR(ComputeSurfaceArea(open), 5.0, 1e-12);
 }
 
 TEST(TriangleMesh, ValidationNamesTheBadElement) {
-  TriangleMesh m = MakeBoxMesh({0, 0, 0}, {1, 1, 1});
+  TriangleMesh m = test::MakeBoxMesh({0, 0, 0}, {1, 1, 1});
   m.triangles[3] = Eigen::Vector3i(0, 1, 8);
   PLIANT_EXPECT_INVALID_ARGUMENT(ValidateTriangleMesh(m, "box"), "box: triangle 3 refers to vertex 8 of 8");
   m.triangles[3] = Eigen::Vector3i(0, -1, 2);
   PLIANT_EXPECT_INVALID_ARGUMENT(ValidateTriangleMesh(m, "box"), "refers to vertex -1");
-  m = MakeBoxMesh({0, 0, 0}, {1, 1, 1});
+  m = test::MakeBoxMesh({0, 0, 0}, {1, 1, 1});
   m.vertices[5].y() = std::nan("");
   PLIANT_EXPECT_INVALID_ARGUMENT(ValidateTriangleMesh(m, "box"), "box: vertex 5 is not finite");
 }

@@ -15,7 +15,6 @@ namespace {
 
 using deform::DeformationVoxel;
 using test::BoxTop;
-using test::MakeBoxMesh;
 
 const Eigen::Vector3d kHalf(0.5, 0.5, 0.5);
 
@@ -64,7 +63,7 @@ TEST(BoundingGridGeometry, SnapsToTheWorldLatticeWithAMargin) {
 // cells are 9 per axis (cells 0..8) and the interior 7 per axis: exact counts.
 constexpr double kRes = 0.25;
 model::TriangleMesh OffsetBox(BoxTop top = BoxTop::kClosed) {
-  return MakeBoxMesh(Eigen::Vector3d::Constant(0.125), Eigen::Vector3d::Constant(2.125), top,
+  return test::MakeBoxMesh(Eigen::Vector3d::Constant(0.125), Eigen::Vector3d::Constant(2.125), top,
                      Eigen::Vector2d(1.05, 1.05), Eigen::Vector2d(1.15, 1.15));
 }
 grid::GridGeometry OffsetBoxGrid() {
@@ -92,7 +91,7 @@ TEST(VoxelizeMesh, BoxGivesExactShellAndInterior) {
 
 TEST(VoxelizeMesh, FacesOnCellFacesTouchBothLayers) {
   // Box [0, 2]^3: each face lies on a grid plane and so touches two cell layers.
-  const model::TriangleMesh box = MakeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(2.0));
+  const model::TriangleMesh box = test::MakeBoxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(2.0));
   const MeshCellCounts n = CountMeshCells(VoxelizeMesh(box, BoundingGridGeometry(ComputeBounds(box), kRes, 2)));
   EXPECT_EQ(n.occupied(), 10 * 10 * 10);  // cells -1 .. 8
   EXPECT_EQ(n.interior, 6 * 6 * 6);       // cells 1 .. 6
@@ -192,7 +191,7 @@ TEST(RasterizeMesh, WritesTheMaterialAndPads) {
   EXPECT_EQ(padded.at({1, 1, 2}), DeformationVoxel::Empty());
   // Later meshes overwrite earlier ones.
   const DeformationVoxel soft{0.5f, 0.5f, 4u};
-  RasterizeMesh(MakeBoxMesh(Eigen::Vector3d::Constant(0.9), Eigen::Vector3d::Constant(1.1)), soft, {}, &env);
+  RasterizeMesh(test::MakeBoxMesh(Eigen::Vector3d::Constant(0.9), Eigen::Vector3d::Constant(1.1)), soft, {}, &env);
   EXPECT_EQ(env.at({5, 5, 5}), soft);
   PLIANT_EXPECT_INVALID_ARGUMENT(RasterizeMesh(OffsetBox(), DeformationVoxel{2.0f, 1.0f, 0u}, {}, &env), "deformability");
   p.padding = -1.0;
@@ -202,7 +201,7 @@ TEST(RasterizeMesh, WritesTheMaterialAndPads) {
 TEST(SampleMeshBody, MatchesTheShapeSamplerOnTheSameLattice) {
   const DeformationVoxel body{0.0f, 1.0f, 0u};
   const deform::PointBody from_mesh =
-      SampleMeshBody(MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5)), kRes, body);
+      SampleMeshBody(test::MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5)), kRes, body);
   deform::MaterialShape cube;
   cube.name = "cube";
   cube.size = Eigen::Vector3d::Ones();
@@ -220,7 +219,7 @@ TEST(SampleMeshBody, MatchesTheShapeSamplerOnTheSameLattice) {
 TEST(SampleMeshBody, ShellOnlyAndErrors) {
   MeshBodySamplingParams p;
   p.fill_interior = false;
-  const model::TriangleMesh cube = MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5));
+  const model::TriangleMesh cube = test::MakeBoxMesh(Eigen::Vector3d::Constant(-0.5), Eigen::Vector3d::Constant(0.5));
   EXPECT_EQ(SampleMeshBody(cube, kRes, DeformationVoxel::Rigid(), p).size(), 125 - 27);
   PLIANT_EXPECT_INVALID_ARGUMENT(SampleMeshBody(model::TriangleMesh(), kRes, DeformationVoxel::Rigid()), "no triangles");
   PLIANT_EXPECT_INVALID_ARGUMENT(SampleMeshBody(cube, -1.0, DeformationVoxel::Rigid()), "resolution");

@@ -26,7 +26,7 @@ namespace og = ompl::geometric;
 using deform::PathCostVariant;
 using testing::MakeProblem;
 
-const bool kRouteSeedSet = [] {
+const bool kSeeded = [] {
   ompl::RNG::setSeed(1);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   return true;
@@ -62,7 +62,7 @@ TEST(CubeWallRoute, StraightMotionThroughHoleAIsValidOnlyForTheSoftCube) {
 }
 
 TEST(CubeWallRoute, RigidCubeTakesHoleB) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(true), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
                                      testing::TimeCap(8.0));
@@ -75,7 +75,7 @@ TEST(CubeWallRoute, RigidCubeTakesHoleB) {
 }
 
 TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const testing::Outcome out = Solve(*p, PlannerRegistry::Default().Allocate("rrtconnect", p->si), nullptr,
                                      testing::TimeCap(8.0));
@@ -86,7 +86,7 @@ TEST(CubeWallRoute, SoftCubeWithValidityOnlyPassesHoleA) {
 }
 
 TEST(CubeWallRoute, SoftCubeWithWeightedHighPAvoidsDeformation) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto objective =
       std::make_shared<WeightedDeformationObjective>(p->si, p->model, *p->map, 0.99, PathCostVariant::kSweptOnce);
@@ -99,7 +99,7 @@ TEST(CubeWallRoute, SoftCubeWithWeightedHighPAvoidsDeformation) {
 }
 
 TEST(CubeWallRoute, SoftCubeWithColdTrrtAvoidsDeformation) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   const auto p = MakeProblem(test::CubeWall(false), RigidBodySpace::kSE3);
   const auto objective = std::make_shared<DeformationWorkObjective>(p->si, p->model, *p->map);
   // A low initial temperature makes T-RRT reject uphill work (its default, 100, accepts a
@@ -131,14 +131,14 @@ double PlanTripleWall(int option, double p_weight, double* length) {
 }
 
 TEST(TripleWallRoute, RigidWallsForceAZeroCostDetour) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   double length = 0.0;
   EXPECT_EQ(PlanTripleWall(0, 0.0, &length), 0.0);
   EXPECT_GE(length, kZeroCostLengthBound);
 }
 
 TEST(TripleWallRoute, SoftWallsLengthOnlyCutsThroughAndHighPGoesAround) {
-  ASSERT_TRUE(kRouteSeedSet);
+  ASSERT_TRUE(kSeeded);
   double short_length = 0.0, around_length = 0.0;
   const double cut = PlanTripleWall(1, 0.0, &short_length);
   EXPECT_GT(cut, 0.0);
