@@ -2,7 +2,10 @@
 # Builds the whole test suite and the libFuzzer targets with clang + AddressSanitizer +
 # UndefinedBehaviorSanitizer in ./build-sanitize, runs ctest on it (every report is fatal), then runs
 # each fuzzer for a fixed time on a scratch copy of its seeds. CI runs it after the README's test
-# command (.ci/run); docs/conventions.md, "Sanitizers and fuzzing", has the policy.
+# command (.ci/run); docs/conventions.md, "Sanitizers and fuzzing", has the policy. The libraries
+# (PLIANT_UNITY_LIBRARIES) and the tests (PLIANT_UNITY_TESTS: one executable per test folder and
+# OMPL_LEAKS/LIBS group instead of one per file, same ctest names) are unity builds, which saves
+# most of the instrumented template code; every test folder must therefore compile as one TU.
 #   scripts/sanitize.sh
 #   PLIANT_SKIP_APT=1            packages already present (no apt-get)
 #   PLIANT_SANITIZE_DIR=dir      build directory (default build-sanitize)
@@ -51,7 +54,8 @@ export LSAN_OPTIONS="report_objects=0"
 # -O1 -g1: fast enough to run the suite, line tables for the reports; asserts stay on (no NDEBUG).
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -g1" \
-  -DPLIANT_BUILD_FUZZERS=ON -DPLIANT_SANITIZE=ON -DPLIANT_BUILD_TESTS=ON -DPLIANT_UNITY_LIBRARIES=ON \
+  -DPLIANT_BUILD_FUZZERS=ON -DPLIANT_SANITIZE=ON -DPLIANT_BUILD_TESTS=ON \
+  -DPLIANT_UNITY_LIBRARIES=ON -DPLIANT_UNITY_TESTS=ON \
   -DPLIANT_BUILD_BENCHMARKS=OFF -DPLIANT_BUILD_EXAMPLES=OFF ${PLIANT_CMAKE_ARGS:-}
 stage_done configure
 build_failed=0
