@@ -30,12 +30,13 @@ const std::string kPlanningScenario = std::string(PLIANT_TEST_DATA_DIR) + "/scen
 // The probe that fits the 1 cm gaps (as pliant_cli_test's contract check): the shipped one makes
 // entering a gap a narrow passage.
 const std::string kNarrowProbe = " -D pliant.probe:radius=0.0025 -D pliant.body.cylinder.probe:radius=0.0025";
-// RRT* under the worst case goes around from 0.4 s on (seeds 1, 4-7); sanitizer builds plan about
-// 10x slower, so 4 s there.
+// RRT* under the worst case goes around from 0.4 s on (seeds 1, 4-7): 2 s leaves a margin of 5 for
+// a loaded machine; sanitizer builds plan about 10x slower, so 8 s there (4 s failed once on a
+// machine at load 5-11).
 #ifdef PLIANT_SANITIZE
-const std::string kLearnedPlanTime = "4";
+const std::string kLearnedPlanTime = "8";
 #else
-const std::string kLearnedPlanTime = "1";
+const std::string kLearnedPlanTime = "2";
 #endif
 
 // A 2 × 2 m plane of 5 cm cells, one cell thick; a point body. Object A (id 1, S 1) is a wall
