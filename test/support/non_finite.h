@@ -6,8 +6,6 @@
 
 #include <limits>
 
-#include "support/non_finite.h"
-
 namespace pliant::test {
 
 /// Quiet NaN (double).
