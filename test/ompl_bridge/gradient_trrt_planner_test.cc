@@ -95,7 +95,8 @@ DeformationProblem TripleWallSE2() {
   map.FromPose(Eigen::Isometry3d(Eigen::Translation3d(scene.goal)), goal.get());
   ss->setStartAndGoalStates(start, goal, 0.004);
   ss->setOptimizationObjective(std::make_shared<DeformationWorkObjective>(si, model, map));
-  return DeformationProblem{model, map, ss, ObjectiveKind::kWork, /*hybrid=*/nullptr, /*probe=*/nullptr};
+  return DeformationProblem{model, map, ss, ObjectiveKind::kWork, /*hybrid=*/nullptr, /*probe=*/nullptr,
+                            /*learned=*/nullptr};
 }
 
 TEST(GradientTrrtPlannerTest, SolvesTheTripleWallInSE2) {
