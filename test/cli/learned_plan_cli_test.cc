@@ -18,6 +18,7 @@
 
 #include "pliant_test/test_data.h"
 #include "support/cli_run.h"
+#include "support/read_text.h"
 #include "support/scratch_dir_test.h"
 
 namespace {
@@ -207,12 +208,10 @@ TEST_F(LearnedPlanCli, LearnWritesAnEnsembleThatPlanReadsOnTheProbeScene) {
   EXPECT_EQ(l["sensitivity_file"]["replicas"].get<int>() + l["sensitivity_file"]["dropped_replicas"].get<int>(),
             l["sensitivity_file"]["point_estimate"].get<bool>() ? 5 : 4);
   ASSERT_TRUE(fs::exists(ens));
-  std::ifstream in(ens);
-  std::ostringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str().rfind("pliant-sensitivities 1\n", 0), 0u);
-  EXPECT_NE(text.str().find("name.5 = H1"), std::string::npos) << "the scenario's material names";
-  EXPECT_NE(text.str().find("scenario = probe_insertion"), std::string::npos);
+  const std::string text = pliant::test::ReadText(ens);
+  EXPECT_EQ(text.rfind("pliant-sensitivities 1\n", 0), 0u);
+  EXPECT_NE(text.find("name.5 = H1"), std::string::npos) << "the scenario's material names";
+  EXPECT_NE(text.find("scenario = probe_insertion"), std::string::npos);
 
   const CliRun plan =
       RunPliant("plan " + kPlanningScenario + kNarrowProbe + " --planner probeinsertion --seed 2 --time " +
@@ -247,13 +246,11 @@ TEST_F(LearnedPlanCli, BenchPlansWithTheEnsembleOfItsConfig) {
 
   const CliRun bench = RunPliant("bench " + Path("bench.cfg") + " --out " + Path("bench.log"));
   ASSERT_EQ(bench.exit_code, 0) << bench.out;
-  std::ifstream in(Path("bench.log"));
-  std::ostringstream log;
-  log << in.rdbuf();
+  const std::string log = pliant::test::ReadText(Path("bench.log"));
   for (const std::string& line :
        std::vector<std::string>{"objective TEXT = learned", "objective = learned", "objective.risk = worst",
                                 "objective.sensitivities = " + Path("wall.ens")})
-    EXPECT_NE(log.str().find(line + "\n"), std::string::npos) << line << "\n" << log.str();
+    EXPECT_NE(log.find(line + "\n"), std::string::npos) << line << "\n" << log;
 }
 
 TEST_F(LearnedPlanCli, BadFilesAndOptionsExitOneWithAClearMessage) {

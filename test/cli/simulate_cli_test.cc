@@ -15,6 +15,7 @@
 
 #include "pliant_test/test_data.h"
 #include "support/cli_run.h"
+#include "support/read_text.h"
 
 namespace {
 
@@ -22,13 +23,6 @@ using pliant::test::CliRun;
 using pliant::test::RunPliant;
 
 const std::string kScenarios = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/";
-
-std::string Slurp(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
 
 TEST(PliantSimulate, RunsARobotScenario) {
   const std::string shared = PLIANT_SHARED_DATA_DIR;
@@ -42,9 +36,9 @@ TEST(PliantSimulate, RunsARobotScenario) {
   EXPECT_EQ(j["scenario"], "panda_peg_in_hole");
   EXPECT_EQ(j["from"].size(), 8u);
   EXPECT_EQ(j["contact_fraction"], 1.0) << "the peg meets the plate";
-  const std::string csv = Slurp(dir / "particles.csv");
+  const std::string csv = pliant::test::ReadText(dir / "particles.csv");
   EXPECT_NE(csv.find(",panda_joint1,panda_joint2,"), std::string::npos) << "joint names as columns";
-  EXPECT_NE(Slurp(dir / "trajectories.svg").find("<polyline"), std::string::npos);
+  EXPECT_NE(pliant::test::ReadText(dir / "trajectories.svg").find("<polyline"), std::string::npos);
   const CliRun bad = RunPliant("simulate " + kScenarios + "panda_peg_in_hole.cfg -D pliant.robot:data_dir=" + shared +
                                " --from 0,0 --json");
   EXPECT_EQ(bad.exit_code, 1);
@@ -71,14 +65,14 @@ TEST(PliantSimulate, ReportsTheOutcomeDistributionTheSameForAnyThreadCount) {
   EXPECT_GT(a["final_spread"].get<double>(), 0.0) << "noisy particles spread";
   for (const char* key : {"reached_fraction", "stuck_fraction", "contact_fraction", "final_spread"})
     EXPECT_EQ(a[key], b[key]) << key;
-  const std::string csv = Slurp(dir / "one" / "particles.csv");
-  EXPECT_EQ(csv, Slurp(dir / "two" / "particles.csv")) << "1 and 2 threads give the same particles";
+  const std::string csv = pliant::test::ReadText(dir / "one" / "particles.csv");
+  EXPECT_EQ(csv, pliant::test::ReadText(dir / "two" / "particles.csv")) << "1 and 2 threads give the same particles";
   EXPECT_EQ(
       csv.rfind("particle,reached,stuck,contact,stop,control_steps,resolver_iterations,distance_to_target,x,y,theta\n",
                 0),
       0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
-  const std::string svg = Slurp(dir / "one" / "trajectories.svg");
+  const std::string svg = pliant::test::ReadText(dir / "one" / "trajectories.svg");
   EXPECT_NE(svg.find("<polyline"), std::string::npos);
   std::filesystem::remove_all(dir);
 }

@@ -25,6 +25,7 @@
 #include <support/test_scenes.h>
 
 #include "support/data_files.h"
+#include "support/read_text.h"
 
 namespace pliant::io {
 namespace {
@@ -337,10 +338,7 @@ TEST(ScenarioFiles, EveryShippedScenarioLoadsAndBuilds) {
 }
 
 TEST(ScenarioFiles, MutatedFilesThrowOnlyConfigErrors) {
-  std::ifstream in(DataScenario("triple_wall.cfg"));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string original = buffer.str();
+  const std::string original = test::ReadText(DataScenario("triple_wall.cfg"));
   std::string alphabet = "[]=#;:.,-+e0123456789 \n\tinfa";
   alphabet.push_back('\0');
   std::mt19937 rng(20170);

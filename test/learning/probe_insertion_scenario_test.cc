@@ -14,6 +14,8 @@
 
 #include <pliant_test/test_data.h>
 
+#include "support/read_text.h"
+
 namespace pliant::io {
 namespace {
 
@@ -22,12 +24,7 @@ using learning::ProbeTask;
 
 const std::string kFile = std::string(PLIANT_TEST_DATA_DIR) + "/scenarios/probe_insertion.cfg";
 
-std::string FileText() {
-  std::ifstream in(kFile);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+std::string FileText() { return test::ReadText(kFile); }
 
 // Line (1-based) of the first occurrence of `needle` in the file.
 int LineOf(const std::string& text, const std::string& needle) {

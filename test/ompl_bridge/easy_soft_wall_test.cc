@@ -25,6 +25,7 @@
 #include <pliant/app/scenario_problem.h>
 
 #include "pliant_test/test_data.h"
+#include "support/read_text.h"
 
 namespace pliant::ompl_bridge {
 using namespace app;  // scenario files in, OMPL problems out
@@ -39,12 +40,7 @@ const std::string kMeshes = std::string(PLIANT_SHARED_DATA_DIR) + "/omplapp/3D";
 
 constexpr int kSeeds = 3;  // runs per p (consecutive seeds of one process seed)
 
-std::string FileText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string FileText(const std::string& path) { return test::ReadText(path); }
 
 // The scene sections of a config: from `[problem]` up to `[benchmark]`.
 std::string SceneSections(const std::string& path) {

@@ -1,22 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /// @file
-/// Folders the CLI tests let `pliant` write into, and reading back what it wrote.
+/// Folders the CLI tests let `pliant` write into, and reading back what it wrote (ReadText).
 #pragma once
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
-namespace pliant::test {
+#include "support/read_text.h"
 
-/// The whole content of the text file at `path` ("" when it cannot be read).
-inline std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+namespace pliant::test {
 
 /// <temp>/NAME, removed if present (not created: the command under test creates it).
 inline std::filesystem::path FreshDir(const std::string& name) {
